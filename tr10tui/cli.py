@@ -1,0 +1,74 @@
+"""The ``tr10tui`` command line.
+
+``tr10tui [FILE]`` opens the interactive workbook; ``tr10tui COMMAND ...`` runs a
+sub-command (see :mod:`tr10tui.commands`).  Every error a user can cause ends
+with one line on stderr and exit status 2, never a traceback.
+"""
+
+import argparse
+import sys
+
+from .errors import Tr10Error
+
+PROG = "tr10tui"
+
+
+def _fail(message: str) -> int:
+    print(f"{PROG}: {message}", file=sys.stderr)
+    return 2
+
+
+def _app_parser(commands) -> argparse.ArgumentParser:
+    listing = "\n".join(f"  {name:<16}{mod.HELP}" for name, mod in commands.items())
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description="Estes TR-10 altitude prediction workbook.",
+        epilog=f"commands (tr10tui COMMAND --help for each):\n{listing}",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("file", nargs="?", help="a saved worksheet (.toml) to open")
+    parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    return parser
+
+
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
+def main(argv=None) -> int:
+    """Entry point of the console script; returns the exit status."""
+    from .commands import load_commands
+
+    argv = list(sys.argv[1:] if argv is None else argv)
+    commands = load_commands()
+    try:
+        if argv and argv[0] in commands:
+            module = commands[argv[0]]
+            parser = argparse.ArgumentParser(prog=f"{PROG} {module.NAME}", description=module.HELP)
+            module.add_arguments(parser)
+            args = parser.parse_args(argv[1:])
+            return module.run(args)
+        args = _app_parser(commands).parse_args(argv)
+        return _run_app(args.file)
+    except Tr10Error as err:
+        return _fail(str(err))
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+def _run_app(path) -> int:
+    try:
+        from .app import run_app
+    except ImportError:  # the workbook is not built yet: show the solved sample problem
+        from .commands.solve import print_sample
+
+        return print_sample()
+    return run_app(path)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

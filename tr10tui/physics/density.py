@@ -1,0 +1,40 @@
+"""Air density correction for launch-site altitude and temperature (Figures 1/9, Experiment 4)."""
+
+import numpy as np
+
+from .constants import ISA_EXPONENT, ISA_LAPSE_PER_FT, ISA_TROPOPAUSE_FT, RANKINE_OFFSET, T0_RANKINE
+
+
+def density_ratio(site_altitude_ft, temperature_f):
+    """Density ratio σ = ρ(H, T)/ρ0, the report's correction factor K [unitless].
+
+    σ = δ(H)·518.67/(T + 459.67), with δ(H) = (1 − 6.8755856e-6·H)^5.2558797 the
+    ISA pressure ratio (``physics.md``).  The report folds it into the ballistic
+    coefficient: β = W/(C_DA·σ).
+
+    Parameters
+    ----------
+    site_altitude_ft : float or array
+        Launch-site altitude above sea level H [ft], below 36,089 ft (the ISA
+        troposphere); may be negative (below sea level).
+    temperature_f : float or array
+        Air temperature at the site [°F].
+
+    Returns
+    -------
+    sigma : float or array
+        1.0 at sea level and 59 °F.
+
+    Raises
+    ------
+    ValueError
+        For a site at or above the tropopause, or a temperature at or below absolute zero.
+    """
+    h = np.asarray(site_altitude_ft, dtype=float)
+    temp = np.asarray(temperature_f, dtype=float)
+    if not np.all(np.isfinite(h) & (h < ISA_TROPOPAUSE_FT)):
+        raise ValueError(f"site altitude must be a finite number of feet below {ISA_TROPOPAUSE_FT:,.0f}")
+    if not np.all(np.isfinite(temp) & (temp > -RANKINE_OFFSET)):
+        raise ValueError("temperature must be a finite number of °F above absolute zero")
+    delta = (1.0 - ISA_LAPSE_PER_FT * h) ** ISA_EXPONENT
+    return (delta * T0_RANKINE / (temp + RANKINE_OFFSET))[()]

@@ -1,0 +1,258 @@
+"""The closed forms of TR-10: thrusting, coasting and upper stages.
+
+Conventions (as in TR-10 and ``physics.md``):
+
+* ``beta`` is the report's ballistic coefficient β = W/(C_DA·σ) [oz/in²] with the
+  density ratio σ already folded in; ``np.inf`` means no drag.
+* ``a`` is the drag-free acceleration T/W − 1 [g's], W the weight while thrusting.
+* The density ballistic coefficient of the derivation is β0 = C·β [ft²/s²],
+  C = 7569.386 (:data:`~tr10tui.physics.constants.C_BETA`).
+
+The equation of motion behind every formula here is
+``dV/dt = g·a − g·V²/β0`` (thrusting) and ``dV/dt = −g − g·V²/β0`` (coasting up).
+
+All functions take floats or numpy arrays, broadcast them, and return the same
+shape.  They raise ``ValueError`` for inputs outside the model's domain instead
+of returning NaN.
+"""
+
+import numpy as np
+
+from ._special import atan_ratio, log1p_ratio, psi_phi
+from .constants import C_BETA, DRAG_OZ_PER_IN2_FPS2, G_FTPS2
+
+_G = G_FTPS2
+
+
+def _check_beta(beta, name):
+    if not np.all(beta > 0):  # also rejects NaN
+        raise ValueError(f"{name} must be a positive number of oz/in² (np.inf for no drag)")
+
+
+def _check_time(t, name):
+    if not np.all((t >= 0) & np.isfinite(t)):
+        raise ValueError(f"{name} must be a finite time of zero seconds or more")
+
+
+def _check_velocity(v, name):
+    if not np.all((v >= 0) & np.isfinite(v)):
+        raise ValueError(f"{name} must be a finite upward velocity of zero ft/s or more")
+
+
+def burnout(beta_t, a, burn_s):
+    """Burnout altitude and velocity of a rocket thrusting from rest, Eqs. (A1), (A2).
+
+    With β0 = C·β_t and x = g·t_b·√(a/β0)::
+
+        S_B = (β0/g)·ln cosh x          (A1)
+        V_B = √(a·β0)·tanh x            (A2, with the √a the printed text drops)
+
+    evaluated as drag-free value × correction (½·a·g·t_b²·φ, a·g·t_b·ψ) so that
+    β = ∞ gives the drag-free answers exactly.  With ``burn_s`` an array of times
+    the same call gives the thrusting time history (Appendix A1, A2).
+
+    Parameters
+    ----------
+    beta_t : float or array
+        Thrusting ballistic coefficient (W_I − ½W_p)/(C_DA·σ) [oz/in²].
+    a : float or array
+        Drag-free acceleration T/(W_I − ½W_p) − 1 [g's]; must be > 0.
+    burn_s : float or array
+        Burn time t_b, or any time 0 ≤ t ≤ t_b [s].
+
+    Returns
+    -------
+    altitude_ft, velocity_fps : float or array
+        S_B [ft] and V_B [ft/s].
+
+    Raises
+    ------
+    ValueError
+        When a ≤ 0: thrust does not exceed weight and the rocket does not lift off.
+    """
+    beta_t, a, t = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (beta_t, a, burn_s)))
+    _check_beta(beta_t, "thrusting beta")
+    if not np.all((a > 0) & np.isfinite(a)):
+        raise ValueError(
+            "the rocket does not lift off: thrust must exceed weight (drag-free acceleration a > 0)"
+        )
+    _check_time(t, "burn time")
+    beta0 = C_BETA * beta_t
+    z = a * (_G * t) ** 2 / beta0  # x² = g²·t²·a/β0
+    psi, phi = psi_phi(z)
+    altitude = 0.5 * a * _G * t * t * phi  # (A1) = (β0/g)·ln cosh x
+    velocity = a * _G * t * psi  # (A2) = √(a·β0)·tanh x
+    return altitude[()], velocity[()]
+
+
+def coast(beta_c, burnout_velocity_fps):
+    """Coast altitude and coast time from burnout to apogee, Eqs. (B1), (B2).
+
+    With β0c = C·β_c::
+
+        S_C = (β0c/2g)·ln(1 + V_B²/β0c)         (B1)
+        t_c = (√β0c/g)·atan(V_B/√β0c)           (B2)
+
+    Parameters
+    ----------
+    beta_c : float or array
+        Coasting ballistic coefficient (W_I − W_p)/(C_DA·σ) [oz/in²].
+    burnout_velocity_fps : float or array
+        V_B [ft/s], zero or more.
+
+    Returns
+    -------
+    coast_altitude_ft, coast_time_s : float or array
+        S_C [ft] and t_c [s].
+    """
+    beta_c, v = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (beta_c, burnout_velocity_fps)))
+    _check_beta(beta_c, "coasting beta")
+    _check_velocity(v, "burnout velocity")
+    beta0 = C_BETA * beta_c
+    u = v * v / beta0
+    altitude = v * v / (2.0 * _G) * log1p_ratio(u)  # (B1)
+    time = v / _G * atan_ratio(np.sqrt(u))  # (B2)
+    return altitude[()], time[()]
+
+
+def stage(beta_t, a, burn_s, ignition_velocity_fps):
+    """Altitude gained and burnout velocity of an upper stage, Eqs. (C1), (C2).
+
+    The stage ignites moving up at V1 (the stage below's burnout velocity).
+    With β0 = C·β_t, v_p = √(a·β0), x = g·t·√(a/β0) and r = V1/v_p::
+
+        S_2 = (β0/g)·ln(cosh x + r·sinh x)              (C1)
+        V_2 = v_p·(r + tanh x)/(1 + r·tanh x)           (C2, rewritten)
+
+    The rewritten (C2) holds for every r ≥ 0, including an ignition faster than
+    the stage's powered terminal speed v_p, where the printed tanh⁻¹ form fails.
+    The same expressions continue analytically to a = 0 and a < 0 (thrust at or
+    below weight while already climbing): a = 0 gives V = V1/(1 + g·V1·t/β0),
+    a < 0 the tangent forms of ``physics.md``.  They are evaluated as
+    V = (V1 + a·g·t·ψ)/(1 + V1·q·ψ), S = ½·a·g·t²·φ + V1·t·ψ·L(V1·q·ψ), q = g·t/β0.
+
+    Parameters
+    ----------
+    beta_t : float or array
+        The stage's thrusting ballistic coefficient [oz/in²].
+    a : float or array
+        The stage's drag-free acceleration [g's]; may be ≤ 0 for an upper stage.
+    burn_s : float or array
+        The stage's burn time, or any time since its ignition [s].
+    ignition_velocity_fps : float or array
+        V1, velocity at ignition [ft/s].
+
+    Returns
+    -------
+    altitude_gain_ft, burnout_velocity_fps : float or array
+
+    Raises
+    ------
+    ValueError
+        When a ≤ 0 and the stage stops climbing before it burns out (the model
+        of TR-10 does not cover a rocket falling back under thrust).
+    """
+    arrays = np.broadcast_arrays(
+        *(np.asarray(x, dtype=float) for x in (beta_t, a, burn_s, ignition_velocity_fps))
+    )
+    beta_t, a, t, v1 = arrays
+    _check_beta(beta_t, "stage thrusting beta")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("stage drag-free acceleration a must be a finite number")
+    _check_time(t, "stage burn time")
+    _check_velocity(v1, "ignition velocity")
+    beta0 = C_BETA * beta_t
+    q = _G * t / beta0
+    z = a * (_G * t) ** 2 / beta0  # signed x²
+    weak = a < 0
+    if np.any(weak):
+        # V > 0 at burnout needs y = √(−z) < atan(V1/w), w = √(−a·β0); here
+        # rather than after, so that tan never sees y ≥ π/2.
+        w = np.sqrt(np.where(weak, -a * beta0, 1.0))
+        y = np.sqrt(np.where(weak, -z, 0.0))
+        stops = weak & ~(y < np.arctan2(v1, w))
+        if np.any(stops):
+            raise ValueError(
+                "an upper stage with thrust below its weight stops climbing before it burns "
+                "out; TR-10's method does not cover that flight"
+            )
+    psi, phi = psi_phi(z)
+    k = v1 * q * psi  # r·tanh x
+    velocity = (v1 + a * _G * t * psi) / (1.0 + k)  # (C2)
+    altitude = 0.5 * a * _G * t * t * phi + v1 * t * psi * log1p_ratio(k)  # (C1)
+    return altitude[()], velocity[()]
+
+
+def coast_state(beta_c, burnout_velocity_fps, time_since_burnout_s):
+    """Altitude gained since burnout and velocity at a time after burnout, (B3), (B4).
+
+    Before apogee (τ ≤ t_c), in the corrected form of ``physics.md``::
+
+        S = S_C + (β0c/g)·ln cos(g·(t_c − τ)/√β0c)     (B3)
+        V = √β0c·tan(g·(t_c − τ)/√β0c)                 (B4)
+
+    After apogee (τ > t_c) the rocket falls against drag (the drag-limited fall):
+    it has dropped (β0c/g)·ln cosh(g·(τ − t_c)/√β0c) below apogee and moves at
+    V = −√β0c·tanh(g·(τ − t_c)/√β0c).  The result keeps falling below the pad
+    height if τ is long enough; callers decide what landing means.
+
+    Returns
+    -------
+    altitude_gain_ft, velocity_fps : float or array
+        Height above the burnout point [ft] (negative once below it) and velocity [ft/s].
+    """
+    beta_c, v, tau = np.broadcast_arrays(
+        *(np.asarray(x, dtype=float) for x in (beta_c, burnout_velocity_fps, time_since_burnout_s))
+    )
+    _check_time(tau, "time since burnout")
+    s_c, t_c = coast(beta_c, v)
+    beta0 = C_BETA * beta_c
+    s = t_c - tau  # seconds to apogee; negative after it
+    z = -np.sign(s) * (_G * s) ** 2 / beta0  # −θ² before apogee, +θ² after
+    psi, phi = psi_phi(z)
+    velocity = _G * s * psi  # (B4); −√β0c·tanh(...) after apogee
+    altitude = s_c - 0.5 * _G * s * s * phi  # (B3); drag-limited drop after apogee
+    return altitude[()], velocity[()]
+
+
+def ejection_altitude(burnout_altitude_ft, beta_c, burnout_velocity_fps, delay_s):
+    """Altitude at ejection, ``delay_s`` seconds after burnout [ft].
+
+    Before apogee this is (B3); after it, apogee less the drag-limited drop
+    (β0c/g)·ln cosh(g·τ/√β0c) for τ seconds past apogee (``physics.md``, step 8).
+    """
+    gain, _ = coast_state(beta_c, burnout_velocity_fps, delay_s)
+    return (np.asarray(burnout_altitude_ft, dtype=float) + gain)[()]
+
+
+def drag_oz(cda_in2, velocity_fps, sigma=1.0):
+    """Aerodynamic drag D = C_DA·½ρ·V² in ounces [oz].
+
+    D = σ·C_DA·V²/C = 0.00013211·σ·C_DA·V² (C_DA in in², V in ft/s); the
+    magnitude, whatever the sign of V.
+    """
+    v = np.asarray(velocity_fps, dtype=float)
+    return (DRAG_OZ_PER_IN2_FPS2 * np.asarray(sigma, dtype=float) * np.asarray(cda_in2, dtype=float) * v * v)[()]
+
+
+def net_acceleration_g(thrust_oz, drag_oz_, weight_oz):
+    """Net acceleration a = (T − D)/W − 1 in g's (TR-10, "Detailed trajectory time histories").
+
+    Pass ``thrust_oz = 0`` while coasting, and a negative drag (acting upward)
+    while falling.
+    """
+    return (
+        (np.asarray(thrust_oz, dtype=float) - np.asarray(drag_oz_, dtype=float))
+        / np.asarray(weight_oz, dtype=float)
+        - 1.0
+    )[()]
+
+
+def drag_free_altitude(thrust_oz, weight_oz, burn_s):
+    """Experiment 1's drag-free apogee ½·(T/W)·(T/W − 1)·g·t_b² [ft].
+
+    W is the weight while thrusting.  Equal to ``burnout`` + ``coast`` at β = ∞.
+    """
+    ratio = np.asarray(thrust_oz, dtype=float) / np.asarray(weight_oz, dtype=float)
+    t = np.asarray(burn_s, dtype=float)
+    return (0.5 * ratio * (ratio - 1.0) * _G * t * t)[()]
