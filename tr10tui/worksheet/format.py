@@ -1,0 +1,40 @@
+"""Numbers as the report prints them: fixed decimals per quantity, with units."""
+
+import math
+
+#: Decimals the report's solution pages use for each kind of quantity.
+DECIMALS = {
+    "oz": 2,
+    "oz3": 3,  # propellant and average weights: 0.110 oz, 1.315 oz
+    "in": 3,
+    "in²": 2,
+    "oz/in²": 2,
+    "ft": 0,
+    "ft/s": 0,
+    "s": 1,
+    "g's": 2,
+    "": 3,
+}
+
+
+def number(value: float, decimals: int) -> str:
+    """``value`` with ``decimals`` places; '—' for a value that is not finite."""
+    if value is None or not math.isfinite(value):
+        return "—"
+    text = f"{value:.{decimals}f}"
+    return "0" + text[2:] if text.startswith("-0") and float(text) == 0 else text
+
+
+def given(value: float) -> str:
+    """An input as a person typed it: up to four decimals, no trailing zeros."""
+    if value is None or not math.isfinite(value):
+        return "—"
+    text = f"{value:.4f}".rstrip("0").rstrip(".")
+    return text if text not in ("", "-0") else "0"
+
+
+def quantity(value: float, unit: str, decimals: int | None = None) -> str:
+    """'1.37 oz', '44 ft', '4.0 s'."""
+    places = DECIMALS.get(unit, 2) if decimals is None else decimals
+    shown_unit = "oz" if unit == "oz3" else unit
+    return f"{number(value, places)} {shown_unit}".rstrip()

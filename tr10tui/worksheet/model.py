@@ -1,0 +1,92 @@
+"""The inputs of a TR-10 worksheet, as a person fills them in.
+
+Values are kept exactly as given (a float, or ``None`` when left blank), so a
+bad value can be shown and corrected without losing anything else; checking
+them is :func:`tr10tui.worksheet.validate.check`'s job.
+"""
+
+from dataclasses import dataclass, field, replace
+
+#: The report's standard conditions: sea level, 59 °F.
+STANDARD_ALTITUDE_FT = 0.0
+STANDARD_TEMPERATURE_F = 59.0
+
+
+@dataclass
+class Stage:
+    """One stage: N identical motors, the first stage to fire first.
+
+    ``motor`` is a catalogue designation with its delay ("A8-3"); the top stage's
+    delay is the ejection delay.  The overrides replace the catalogue's figures.
+    ``airframe_oz`` is a lower stage's booster airframe, which drops with it.
+    ``motor_file`` names a RASP .eng file (relative to the worksheet) instead.
+    """
+
+    motor: str | None = "A8-3"
+    count: float | None = 1
+    airframe_oz: float | None = None
+    motor_weight_oz: float | None = None
+    propellant_oz: float | None = None
+    thrust_oz: float | None = None
+    burn_s: float | None = None
+    motor_file: str | None = None
+    delay_s: float | None = None  # the delay when a motor file gives none
+
+
+@dataclass
+class Worksheet:
+    """Everything a TR-10 work area asks for (report units: oz, in, ft, °F)."""
+
+    title: str = "Untitled rocket"
+    body_tube: str | None = None
+    diameter_in: float | None = None
+    empty_weight_oz: float | None = None
+    cd: float | None = None
+    cda_in2: float | None = None
+    site_altitude_ft: float | None = STANDARD_ALTITUDE_FT
+    site_temperature_f: float | None = STANDARD_TEMPERATURE_F
+    stages: list[Stage] = field(default_factory=lambda: [Stage()])
+    #: The report's own chart readings, shown for comparison (s_b_ft, v_b_fps, ...).
+    report: dict[str, float] = field(default_factory=dict)
+    #: Tables other parts of the product keep in the file (experiments, studies).
+    extra: dict[str, object] = field(default_factory=dict)
+
+    def copy(self, **changes) -> "Worksheet":
+        """A deep-enough copy (stages and tables are copied too) with ``changes`` applied."""
+        fresh = replace(
+            self,
+            stages=[replace(s) for s in self.stages],
+            report=dict(self.report),
+            extra={k: (list(v) if isinstance(v, list) else dict(v) if isinstance(v, dict) else v)
+                   for k, v in self.extra.items()},
+        )
+        return replace(fresh, **changes) if changes else fresh
+
+
+#: Keys the [report] table may hold, with their meaning (report chart readings).
+REPORT_KEYS = {
+    "w_i_oz": "initial weight W_I",
+    "cda_in2": "drag form factor C_DA",
+    "beta_t": "thrusting β",
+    "s_b_ft": "burnout altitude S_B",
+    "v_b_fps": "burnout velocity V_B",
+    "beta_c": "coasting β",
+    "s_c_ft": "coasting altitude S_C",
+    "apogee_ft": "apogee",
+    "t_c_s": "coasting time t_c",
+}
+
+
+def sample_problem() -> Worksheet:
+    """The report's sample problem: 0.43 oz rocket, BT-20, C_D 0.75, A8-3."""
+    return Worksheet(
+        title="Sample problem",
+        body_tube="BT-20",
+        diameter_in=0.736,
+        empty_weight_oz=0.43,
+        cd=0.75,
+        cda_in2=0.33,
+        stages=[Stage(motor="A8-3", count=1)],
+        report={"s_b_ft": 61, "v_b_fps": 295, "s_c_ft": 510, "apogee_ft": 571, "t_c_s": 4.9,
+                "beta_t": 2.86, "beta_c": 2.70, "cda_in2": 0.33},
+    )
