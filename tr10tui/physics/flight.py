@@ -166,11 +166,15 @@ def stage(beta_t, a, burn_s, ignition_velocity_fps):
     z = a * (_G * t) ** 2 / beta0  # signed x²
     weak = a < 0
     if np.any(weak):
-        # V > 0 at burnout needs y = √(−z) < atan(V1/w), w = √(−a·β0); here
-        # rather than after, so that tan never sees y ≥ π/2.
-        w = np.sqrt(np.where(weak, -a * beta0, 1.0))
+        # V > 0 at burnout needs y = √(−z) < atan(V1/w), w = √(−a·β0), i.e.
+        # y < π/2 and V1 > w·tan(y) = −a·g·t·ψ(z): the numerator of (C2) stays
+        # positive.  Written with ψ rather than by comparing the two angles,
+        # which both vanish at β = ∞ (0 < 0 would refuse every drag-free stage).
+        # Checked here rather than after, so that tan never sees y ≥ π/2.
         y = np.sqrt(np.where(weak, -z, 0.0))
-        stops = weak & ~(y < np.arctan2(v1, w))
+        climbs = weak & (y < 0.5 * np.pi)
+        psi_w, _ = psi_phi(np.where(climbs, z, 0.0))
+        stops = weak & ~(climbs & (v1 + a * _G * t * psi_w > 0.0))
         if np.any(stops):
             raise ValueError(
                 "an upper stage with thrust below its weight stops climbing before it burns "
