@@ -1,0 +1,31 @@
+"""The catalogues: motors and body tubes, package data read with :mod:`tomllib`.
+
+This package imports neither textual nor rich.  See :mod:`.motors` and
+:mod:`.tubes`.
+"""
+
+from .motors import (
+    IMPULSE_CLASSES,
+    N_PER_OZF,
+    Motor,
+    all_motors,
+    class_for_impulse,
+    designation,
+    get_motor,
+    resolve_designation,
+)
+from .tubes import BodyTube, all_tubes, get_tube
+
+__all__ = [
+    "IMPULSE_CLASSES",
+    "N_PER_OZF",
+    "BodyTube",
+    "Motor",
+    "all_motors",
+    "all_tubes",
+    "class_for_impulse",
+    "designation",
+    "get_motor",
+    "get_tube",
+    "resolve_designation",
+]
