@@ -37,4 +37,5 @@ def density_ratio(site_altitude_ft, temperature_f):
     if not np.all(np.isfinite(temp) & (temp > -RANKINE_OFFSET)):
         raise ValueError("temperature must be a finite number of °F above absolute zero")
     delta = (1.0 - ISA_LAPSE_PER_FT * h) ** ISA_EXPONENT
-    return (delta * T0_RANKINE / (temp + RANKINE_OFFSET))[()]
+    # T0/(T + 459.67) written so that 59 °F gives exactly 1.
+    return (delta / (1.0 + (temp - (T0_RANKINE - RANKINE_OFFSET)) / T0_RANKINE))[()]

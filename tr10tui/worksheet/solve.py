@@ -557,7 +557,7 @@ def _fill_step2(s2: Step, v, rep) -> float:
     if v["cda"] is not None:
         cda = v["cda"]
         s2.formula = "C_DA as read from Figure 2 (or measured)"
-        s2.lines.append(f"C_DA = {fmt.quantity(cda, 'in²')}")
+        s2.lines.append(f"C_DA = {fmt.quantity(cda, 'in²', _cda_decimals(v))}")
         if v["cd"] is not None and d is not None:
             computed = v["cd"] * math.pi * d * d / 4.0
             s2.notes.append(
@@ -567,9 +567,17 @@ def _fill_step2(s2: Step, v, rep) -> float:
         cda = v["cd"] * math.pi * d * d / 4.0
         s2.lines.append(f"C_DA = {fmt.given(v['cd'])} × π × ({fmt.given(d)} in.)²/4")
         s2.lines.append(f"     = {fmt.quantity(cda, 'in²', 3)}")
-    s2.results.append(Quantity("cda_in2", "C_DA", cda, "in²", 2 if v["cda"] is not None else 3,
+    s2.results.append(Quantity("cda_in2", "C_DA", cda, "in²", _cda_decimals(v),
                                0.05, rep.get("cda_in2")))
     return cda
+
+
+def _cda_decimals(v) -> int:
+    """A typed C_DA is shown as the report prints it (0.55); a computed one with 3 places."""
+    if v["cda"] is None:
+        return 3
+    typed = fmt.given(v["cda"])
+    return max(2, len(typed.partition(".")[2]))
 
 
 def _k_text(sigma: float, v) -> str:
@@ -597,11 +605,11 @@ def _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep):
                   depends=_FLIGHT)
         if c == 1 and k == 1:
             s3.formula = "Thrusting β = (W_I − ½W_p) / C_DA" + ("" if standard else " K")
-            top = f"{fmt.given(w)} oz. − ½({fmt.number(m.propellant_oz, 3)} oz.)"
+            top = f"{fmt.number(w, 2)} oz. − ½({fmt.number(m.propellant_oz, 3)} oz.)"
         else:
             s3.formula = "Thrusting β = (W_actual − N(½W_p)) / C_DA" + ("" if standard else " K")
-            top = f"{fmt.given(w)} oz. − {c}({fmt.number(m.propellant_oz, 3)} oz./2)"
-        below = f"{fmt.quantity(cda, 'in²')}" + ("" if standard else f" × {sigma:.3f}")
+            top = f"{fmt.number(w, 2)} oz. − {c}({fmt.number(m.propellant_oz, 3)} oz./2)"
+        below = f"{fmt.quantity(cda, 'in²', _cda_decimals(v))}" + ("" if standard else f" × {sigma:.3f}")
         s3.lines += [f"= ({top}) / {below}", f"= {fmt.quantity(w_thrust, 'oz3')} / {below}",
                      f"= {fmt.quantity(beta_t, 'oz/in²')}"]
         if not standard:
@@ -689,13 +697,13 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None
     s5 = Step("5", "Coasting β", depends=_FLIGHT)
     if c == 1 and n == 1:
         s5.formula = "Coasting β = (W_I − W_p) / C_DA" + ("" if standard else " K")
-        top_text = f"{fmt.given(w_top)} oz. − {fmt.number(top.propellant_oz, 3)} oz."
+        top_text = f"{fmt.number(w_top, 2)} oz. − {fmt.number(top.propellant_oz, 3)} oz."
     else:
         s5.formula = "Coasting β = (W_actual − N(W_p)) / C_DA" + ("" if standard else " K")
-        top_text = f"{fmt.given(w_top)} oz. − {c}({fmt.number(top.propellant_oz, 3)} oz.)"
+        top_text = f"{fmt.number(w_top, 2)} oz. − {c}({fmt.number(top.propellant_oz, 3)} oz.)"
         if n > 1:
             s5.notes.append("the top stage's weight with its propellant burnt; the boosters have dropped")
-    below = f"{fmt.quantity(cda, 'in²')}" + ("" if standard else f" × {sigma:.3f}")
+    below = f"{fmt.quantity(cda, 'in²', _cda_decimals(v))}" + ("" if standard else f" × {sigma:.3f}")
     s5.lines += [f"= ({top_text}) / {below}", f"= {fmt.quantity(w_coast, 'oz3')} / {below}",
                  f"= {fmt.quantity(beta_c, 'oz/in²')}"]
     if not standard:

@@ -1,0 +1,73 @@
+"""``tr10tui solve FILE``: the filled worksheet, like the report's solution page."""
+
+import json
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..worksheet import load, sample_problem, solve
+from ..worksheet.render import page_lines, to_markdown
+
+NAME = "solve"
+HELP = "print a worksheet's filled-in work area (or --json, --markdown)"
+
+_STYLES = {
+    "title": "bold underline",
+    "step": "bold cyan",
+    "formula": "italic",
+    "line": "",
+    "note": "dim",
+    "result": "bold",
+    "blocked": "yellow",
+    "problem": "bold red",
+    "summary": "bold green",
+}
+_VERDICT_STYLES = {"near": "bold green", "before": "bold yellow", "after": "bold yellow",
+                   "at-burnout": "bold white on red", "lands": "bold white on red"}
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("file", help="a worksheet file (.toml)")
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--json", action="store_true", help="print the results as one JSON object")
+    group.add_argument("--markdown", action="store_true", help="print the solution page as Markdown")
+
+
+def run(args) -> int:
+    path = Path(args.file)
+    ws = load(path)
+    sol = solve(ws, base_dir=path.parent)
+    if not sol.ok:
+        raise InputError(f"{path}: " + "; ".join(f"{p.field}: {p.message}" for p in sol.problems))
+    if args.json:
+        print(json.dumps(sol.to_json(), indent=2))
+    elif args.markdown:
+        sys.stdout.write(to_markdown(sol))
+    else:
+        print_solution(sol)
+    return 0
+
+
+def print_solution(sol) -> None:
+    """Print a solution page with rich (plain text when not on a terminal)."""
+    from rich.console import Console
+    from rich.text import Text
+
+    console = Console(highlight=False)
+    for kind, text in page_lines(sol):
+        if kind == "step":
+            console.print()
+        if kind == "verdict":
+            line = Text()
+            line.append(f" {sol.verdict.headline} ", style=_VERDICT_STYLES.get(sol.verdict.kind, "bold"))
+            line.append(" " + text)
+            console.print(line)
+            continue
+        indent = "    " if kind in ("line", "formula", "note", "result", "blocked") else ""
+        console.print(Text(indent + text, style=_STYLES.get(kind, "")))
+
+
+def print_sample() -> int:
+    """Print the report's solved sample problem (what ``tr10tui`` shows without its workbook)."""
+    print_solution(solve(sample_problem()))
+    return 0

@@ -1,0 +1,79 @@
+"""A filled worksheet as text: the report's solution page, in Markdown or plain lines.
+
+No rich here; the command line adds colour on top of :func:`page_lines`.
+"""
+
+from .solve import Solution, Step
+
+
+def _step_title(step: Step) -> str:
+    return f"{step.number}. {step.name}"
+
+
+def _result_line(step: Step) -> str:
+    parts = []
+    for q in step.results:
+        text = f"{q.label} = {q.text}"
+        if q.report is not None:
+            text += f" (report: {q.report_text()})"
+        parts.append(text)
+    return "; ".join(parts)
+
+
+def page_lines(sol: Solution) -> list[tuple[str, str]]:
+    """(kind, text) pairs: kind is 'title', 'step', 'formula', 'line', 'note', 'result',
+    'blocked', 'verdict', 'summary' or 'problem', for a renderer to style."""
+    out = [("title", sol.worksheet.title)]
+    for p in sol.problems:
+        out.append(("problem", f"{p.field}: {p.message}"))
+    for step in sol.steps:
+        head = _step_title(step)
+        if step.figure:
+            head += f"  [{step.figure}]"
+        out.append(("step", head))
+        if step.blocked:
+            out.append(("blocked", f"— {step.blocked}"))
+            continue
+        if step.formula:
+            out.append(("formula", step.formula))
+        for line in step.lines:
+            kind = "verdict" if step.verdict and line == step.verdict.message else "line"
+            out.append((kind, line))
+        for note in step.notes:
+            out.append(("note", f"({note})"))
+        if step.results:
+            out.append(("result", _result_line(step)))
+    for warning in sol.warnings:
+        out.append(("note", f"Note: {warning}"))
+    if sol.ok:
+        r = sol.results
+        out.append(("summary", f"Apogee {r['apogee_ft']:.0f} ft, coast time {r['coast_time_s']:.1f} s: "
+                               f"{sol.verdict.headline.lower()}"))
+    return out
+
+
+def to_markdown(sol: Solution) -> str:
+    """The solution page as Markdown, for handouts and lab notebooks."""
+    lines = []
+    for kind, text in page_lines(sol):
+        if kind == "title":
+            lines += [f"# {text}", ""]
+        elif kind == "problem":
+            lines.append(f"- **Problem:** {text}")
+        elif kind == "step":
+            lines += ["", f"## {text}", ""]
+        elif kind == "formula":
+            lines += [f"*{text}*", ""]
+        elif kind == "line":
+            lines.append(f"    {text}")
+        elif kind == "note":
+            lines += ["", f"> {text}"]
+        elif kind == "result":
+            lines += ["", f"**{text}**"]
+        elif kind == "blocked":
+            lines.append(f"*{text}*")
+        elif kind == "verdict":
+            lines += ["", f"**{sol.verdict.headline}.** {text}"]
+        elif kind == "summary":
+            lines += ["", "---", "", f"**{text}**"]
+    return "\n".join(lines).strip() + "\n"
