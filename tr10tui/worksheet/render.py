@@ -10,14 +10,11 @@ def _step_title(step: Step) -> str:
     return f"{step.number}. {step.name}"
 
 
-def _result_line(step: Step) -> str:
-    parts = []
-    for q in step.results:
-        text = f"{q.label} = {q.text}"
-        if q.report is not None:
-            text += f" (report: {q.report_text()})"
-        parts.append(text)
-    return "; ".join(parts)
+def _report_line(step: Step) -> str | None:
+    """The report's own chart readings for this step, beside the model's, if it has any."""
+    parts = [f"{q.label} {q.text} (report: {q.report_text()})" for q in step.results
+             if q.report is not None]
+    return "Model vs report: " + "; ".join(parts) if parts else None
 
 
 def page_lines(sol: Solution) -> list[tuple[str, str]]:
@@ -41,8 +38,9 @@ def page_lines(sol: Solution) -> list[tuple[str, str]]:
             out.append((kind, line))
         for note in step.notes:
             out.append(("note", f"({note})"))
-        if step.results:
-            out.append(("result", _result_line(step)))
+        compare = _report_line(step)
+        if compare:
+            out.append(("result", compare))
     for warning in sol.warnings:
         out.append(("note", f"Note: {warning}"))
     if sol.ok:
