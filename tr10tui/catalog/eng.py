@@ -1,0 +1,434 @@
+"""Reading RASP ``.eng`` thrust-curve files (numpy only).
+
+The format (ThrustCurve.org "RASP File Format"; the column notes of the 1990
+RASP database):
+
+* Lines whose first non-blank character is ``;`` are comments; blank lines are
+  skipped.  Text after a ``;`` on a header or data line is a comment too.
+* Each motor starts with a header of seven whitespace-separated fields::
+
+      designation  diameter_mm  length_mm  delays  propellant_kg  total_kg  maker
+
+  ``delays`` is a dash-separated list of whole seconds (``3-5-7``, ``0`` for a
+  booster, odd ones such as ``3-100`` are kept as written) or ``P`` for a
+  plugged motor (no ejection charge).
+* Then ``time_s thrust_N`` pairs.  A (0, 0) start is implied and not written;
+  the last pair has thrust 0 and its time is the burn time.  A zero thrust
+  anywhere before the last point is an error.
+* Several motors may follow one another in a file.
+
+Tolerated because real published files do it: CRLF line endings, trailing
+spaces, tabs and runs of spaces, float artefacts (``0.012480000000000002``), a
+first point at t = 0 with a non-zero thrust (a step start, as in the US Rockets
+entries of the 1990 database), a point repeating the previous point's time (a
+vertical step, e.g. an instant cut-off ``2.28 12029.46`` / ``2.28 0``), and an
+explicitly written ``0 0`` first point (it is the implied start and is dropped).
+Times that go backwards are refused.
+
+A file that breaks the format raises :class:`EngFormatError`, whose message
+names the file, the line and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import CatalogError, WorksheetFileError
+from ..physics.constants import G_PER_OZ
+
+__all__ = [
+    "EngFileError",
+    "EngFormatError",
+    "EngMotor",
+    "LBF_N",
+    "OZF_PER_N",
+    "find_motor",
+    "impulse_class",
+    "parse_eng",
+    "read_eng",
+]
+
+#: One pound-force in newtons (exact: 0.45359237 kg × 9.80665 m/s²).
+LBF_N = 4.4482216152605
+#: Ounces-force per newton, 16 / 4.4482216152605 = 3.5969431...
+OZF_PER_N = 16.0 / LBF_N
+#: Ounces per kilogram (1 oz = 28.349523125 g).
+OZ_PER_KG = 1000.0 / G_PER_OZ
+
+_HEADER_FIELDS = (
+    "designation, diameter (mm), length (mm), delays, propellant (kg), total (kg), maker"
+)
+
+# A plain decimal number; float() alone would also take "nan", "inf" and "1_0".
+_NUMBER = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
+
+
+class EngFileError(WorksheetFileError):
+    """An ``.eng`` file cannot be read (missing, unreadable, or malformed)."""
+
+    def __init__(self, source: str, reason: str, line: int | None = None):
+        where = f"{source}, line {line}" if line is not None else str(source)
+        super().__init__(f"{where}: {reason}")
+        self.source = str(source)
+        self.line = line
+        self.reason = reason
+
+
+class EngFormatError(EngFileError):
+    """The file's text breaks the RASP format; names the file, line and reason."""
+
+
+# NAR impulse classes: upper bounds in N·s (a class's range excludes its lower bound).
+_CLASS_BOUNDS = [(0.3125, "1/8A"), (0.625, "1/4A"), (1.25, "1/2A")] + [
+    (2.5 * 2.0**k, chr(ord("A") + k)) for k in range(26)
+]
+
+
+def impulse_class(total_impulse_ns: float) -> str:
+    """The NAR motor class of a total impulse [N·s]: ``"1/2A"``, ``"A"`` … ``"Z"``.
+
+    Upper bounds are inclusive (A ≤ 2.5, B ≤ 5, C ≤ 10, D ≤ 20, ... N·s), with a
+    relative allowance of 1e-9 so that a summed 2.5000000000004 is still an A.
+    """
+    value = float(total_impulse_ns)
+    if not (value >= 0 and math.isfinite(value)):
+        raise ValueError(f"total impulse must be a finite number of N·s, not {total_impulse_ns!r}")
+    for upper, name in _CLASS_BOUNDS:
+        if value <= upper * (1.0 + 1e-9):
+            return name
+    raise ValueError(f"total impulse {value:g} N·s is beyond class Z")
+
+
+@dataclass(frozen=True)
+class EngMotor:
+    """One motor of a RASP file, as written, with the figures derived from its curve.
+
+    ``times_s`` and ``thrusts_n`` are the file's data points, the final
+    zero-thrust point included and the implied (0, 0) start not included.
+    """
+
+    designation: str
+    diameter_mm: float
+    length_mm: float
+    delays: tuple[int, ...]  #: ejection delays [s]; () when plugged
+    plugged: bool  #: ``P`` in the delay field: no ejection charge
+    propellant_kg: float
+    total_kg: float  #: loaded motor
+    manufacturer: str
+    times_s: tuple[float, ...]
+    thrusts_n: tuple[float, ...]
+    source: str = "<string>"  #: the file (path as given) or "<string>"
+    line: int = 0  #: line number of the header in ``source``
+
+    # -- the curve ------------------------------------------------------------
+    def curve_n(self):
+        """(times [s], thrusts [N]) as numpy arrays *with* the implied (0, 0) first."""
+        t = np.concatenate(([0.0], np.asarray(self.times_s, dtype=float)))
+        f = np.concatenate(([0.0], np.asarray(self.thrusts_n, dtype=float)))
+        return t, f
+
+    @property
+    def thrusts_oz(self) -> np.ndarray:
+        """The data points' thrusts in ounces-force (without the implied start)."""
+        return np.asarray(self.thrusts_n, dtype=float) * OZF_PER_N
+
+    @property
+    def point_count(self) -> int:
+        """Number of data points written in the file (the final zero included)."""
+        return len(self.times_s)
+
+    @property
+    def total_impulse_ns(self) -> float:
+        """Total impulse [N·s]: trapezoids from the implied (0, 0) to the final zero."""
+        t, f = self.curve_n()
+        return float(np.sum(np.diff(t) * (f[1:] + f[:-1])) * 0.5)
+
+    @property
+    def burn_s(self) -> float:
+        """Burn time [s]: the time of the final zero-thrust point."""
+        return float(self.times_s[-1])
+
+    @property
+    def average_thrust_n(self) -> float:
+        """Total impulse / burn time [N]."""
+        return self.total_impulse_ns / self.burn_s
+
+    @property
+    def average_thrust_oz(self) -> float:
+        return self.average_thrust_n * OZF_PER_N
+
+    @property
+    def peak_thrust_n(self) -> float:
+        return float(max(self.thrusts_n))
+
+    @property
+    def peak_thrust_oz(self) -> float:
+        return self.peak_thrust_n * OZF_PER_N
+
+    @property
+    def propellant_oz(self) -> float:
+        return self.propellant_kg * OZ_PER_KG
+
+    @property
+    def weight_oz(self) -> float:
+        """Loaded motor weight [oz]."""
+        return self.total_kg * OZ_PER_KG
+
+    @property
+    def impulse_class(self) -> str:
+        return impulse_class(self.total_impulse_ns)
+
+    @property
+    def delay_text(self) -> str:
+        """The delays as RASP writes them: ``"3-5-7"``, ``"0"`` or ``"P"``."""
+        if self.plugged and not self.delays:
+            return "P"
+        text = "-".join(str(d) for d in self.delays)
+        return f"{text}-P" if self.plugged else text
+
+
+# -- parsing ----------------------------------------------------------------------
+
+
+class _Reader:
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, line: int | None, reason: str):
+        raise EngFormatError(self.source, reason, line)
+
+    def number(self, text: str, what: str, line: int, minimum=0.0) -> float:
+        if not _NUMBER.match(text):
+            self.fail(line, f"{what} {text!r} is not a number")
+        value = float(text)
+        if not math.isfinite(value):
+            self.fail(line, f"{what} {text!r} is too large")
+        if value < minimum:
+            self.fail(line, f"{what} {text!r} is negative")
+        return value
+
+    def delays(self, text: str, line: int):
+        delays = []
+        plugged = False
+        for part in text.split("-"):
+            if part.upper() == "P":
+                plugged = True
+            elif part.isdigit():
+                delays.append(int(part))
+            else:
+                self.fail(
+                    line,
+                    f"delays {text!r} are not whole seconds separated by dashes (or P for plugged)",
+                )
+        return tuple(delays), plugged
+
+    def header(self, fields: list[str], line: int) -> dict:
+        if len(fields) != 7:
+            self.fail(
+                line,
+                f"a motor header needs 7 fields ({_HEADER_FIELDS}); this line has {len(fields)}",
+            )
+        name, dia, length, delays, prop, total, maker = fields
+        diameter_mm = self.number(dia, "diameter", line)
+        length_mm = self.number(length, "length", line)
+        delay_tuple, plugged = self.delays(delays, line)
+        propellant_kg = self.number(prop, "propellant mass", line)
+        total_kg = self.number(total, "total mass", line)
+        if propellant_kg > total_kg:
+            self.fail(
+                line,
+                f"propellant mass {prop} kg is more than the loaded motor's total mass {total} kg",
+            )
+        return dict(
+            designation=name,
+            diameter_mm=diameter_mm,
+            length_mm=length_mm,
+            delays=delay_tuple,
+            plugged=plugged,
+            propellant_kg=propellant_kg,
+            total_kg=total_kg,
+            manufacturer=maker,
+            source=self.source,
+            line=line,
+        )
+
+
+def _is_pair(fields: list[str]) -> bool:
+    return len(fields) == 2 and all(_NUMBER.match(f) for f in fields)
+
+
+def parse_eng(text: str, source: str = "<string>") -> list[EngMotor]:
+    """Parse the text of a RASP ``.eng`` file into its motors, in file order.
+
+    ``source`` names the text in error messages (and in each motor's ``source``).
+
+    Raises
+    ------
+    EngFormatError
+        For any breach of the format, naming ``source``, the line and the reason.
+    """
+    source = str(source)
+    reader = _Reader(source)
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    motors: list[EngMotor] = []
+    header = None  # the open motor's header fields, while reading its points
+    times: list[float] = []
+    thrusts: list[float] = []
+    last_zero = None  # (line, designation, time) of the last finished curve's final zero
+    last_line = 0
+    for number, raw in enumerate(text.split("\n"), start=1):
+        content = raw.split(";", 1)[0].strip()
+        if not content:
+            continue
+        fields = content.split()
+        if header is None:
+            if last_zero is not None and _is_pair(fields):
+                zline, zname, ztime = last_zero
+                reader.fail(
+                    zline,
+                    f"thrust is zero at {ztime:g} s before the end of the curve of {zname} "
+                    f"(more points follow on line {number}); only the last point may be zero",
+                )
+            header = reader.header(fields, number)
+            times, thrusts = [], []
+            last_line = number
+            continue
+        if len(fields) != 2:
+            name, hline = header["designation"], header["line"]
+            if len(fields) == 7:
+                if not times:
+                    reader.fail(
+                        hline,
+                        f"the header of {name} has no data points (another header follows on "
+                        f"line {number})",
+                    )
+                reader.fail(
+                    last_line,
+                    f"the curve of {name} (header on line {hline}) ends without a final "
+                    f"zero-thrust point (a new header follows on line {number})",
+                )
+            reader.fail(
+                number,
+                f"a data line needs 2 fields, a time (s) and a thrust (N); this line has {len(fields)}",
+            )
+        t = reader.number(fields[0], "time", number)
+        f = reader.number(fields[1], "thrust", number)
+        last_line = number
+        if not times and t == 0.0 and f == 0.0:
+            continue  # the implied (0, 0) start, written out
+        previous = times[-1] if times else 0.0
+        if t < previous:
+            reader.fail(
+                number,
+                f"time {fields[0]} s is earlier than the previous point's {previous:g} s; "
+                "times must increase",
+            )
+        if f == 0.0:
+            if t == 0.0:
+                reader.fail(number, "the final zero-thrust point is at 0 s: the curve has no burn")
+            times.append(t)
+            thrusts.append(f)
+            motors.append(EngMotor(times_s=tuple(times), thrusts_n=tuple(thrusts), **header))
+            last_zero = (number, header["designation"], t)
+            header = None
+            continue
+        times.append(t)
+        thrusts.append(f)
+    if header is not None:
+        name, hline = header["designation"], header["line"]
+        if not times:
+            reader.fail(hline, f"the header of {name} has no data points")
+        reader.fail(
+            last_line,
+            f"the curve of {name} (header on line {hline}) ends without a final zero-thrust point",
+        )
+    if not motors:
+        reader.fail(None, "no motor found (the file holds only comments or blank lines)")
+    return motors
+
+
+def read_eng(path) -> list[EngMotor]:
+    """Read a RASP ``.eng`` file and return its motors, in file order.
+
+    Raises
+    ------
+    EngFileError
+        The file is missing or cannot be read.
+    EngFormatError
+        The file breaks the format (names the file, the line and the reason).
+    """
+    name = os.fspath(path)
+    try:
+        with open(name, "rb") as handle:
+            data = handle.read()
+    except FileNotFoundError:
+        raise EngFileError(name, "no such file") from None
+    except IsADirectoryError:
+        raise EngFileError(name, "is a directory, not an .eng file") from None
+    except OSError as err:
+        raise EngFileError(name, f"cannot be read ({err.strerror or err})") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        text = data.decode("latin-1")  # comments in old files; the numbers are ASCII
+    if "\0" in text:
+        raise EngFormatError(name, "is not a text file")
+    return parse_eng(text, source=name)
+
+
+def _base(designation: str) -> str:
+    """The designation without a trailing ``-delay`` (``C6-0`` → ``C6``)."""
+    head, sep, tail = designation.rpartition("-")
+    if sep and head and (tail.isdigit() or tail.upper() == "P"):
+        return head
+    return designation
+
+
+def find_motor(motors, name: str, manufacturer: str | None = None) -> EngMotor:
+    """The motor called ``name`` among ``motors`` (case-insensitive).
+
+    Tried in turn, the first rule that matches anything wins:
+
+    1. the designation as written (``"C6-0"``, ``"b4-4"``);
+    2. the designation without a trailing delay: ``"C6"`` matches ``C6`` and ``C6-0``;
+    3. a name with a delay, ``"C6-5"``, matches ``C6`` whose delay list holds 5.
+
+    ``manufacturer`` (case-insensitive, as written in the file) narrows the search.
+
+    Raises
+    ------
+    CatalogError
+        When nothing matches (the message lists the designations there are), or
+        when several motors match equally well (it lists them).
+    """
+    pool = list(motors)
+    if manufacturer is not None:
+        pool = [m for m in pool if m.manufacturer.lower() == manufacturer.strip().lower()]
+    want = name.strip().lower()
+    rules = [
+        lambda m: m.designation.lower() == want,
+        lambda m: _base(m.designation).lower() == want,
+    ]
+    head, sep, tail = want.rpartition("-")
+    if sep and head and tail.isdigit():
+        rules.append(lambda m: _base(m.designation).lower() == head and int(tail) in m.delays)
+    for rule in rules:
+        found = [m for m in pool if rule(m)]
+        if len(found) == 1:
+            return found[0]
+        if found:
+            listing = ", ".join(f"{m.designation} ({m.manufacturer}, line {m.line})" for m in found)
+            raise CatalogError(
+                f"motor {name!r} is ambiguous: {len(found)} motors match: {listing}; "
+                "give the manufacturer too",
+                field="motor",
+            )
+    choices = ", ".join(dict.fromkeys(m.designation for m in pool)) or "none"
+    where = f" by {manufacturer!r}" if manufacturer is not None else ""
+    raise CatalogError(f"no motor {name!r}{where}; the choices are: {choices}", field="motor")

@@ -1,0 +1,440 @@
+"""A flight with the motor's real thrust curve, to set beside TR-10's closed form.
+
+TR-10 replaces the thrust curve by its average thrust over the burn time and the
+changing weight by the average weight W_I − ½W_p.  This module flies the same
+rocket numerically with the curve itself, in the report's units (oz, in², ft,
+ft/s, s) and with the report's drag and density model:
+
+* thrust T(t): straight lines between the curve's points, starting from the
+  implied (0, 0) of a RASP file; a point repeating the previous time is a
+  vertical step;
+* weight W(t) = W_I − N·W_p·I(t)/I_total, I(t) the impulse delivered so far
+  (the propellant is used up in proportion to the impulse);
+* drag D = σ·C_DA·V²/C oz, C = :data:`~tr10tui.physics.constants.C_BETA`,
+  σ constant over the flight as in the report;
+* the rocket rests on the pad (no motion, the weight still falling as
+  propellant burns) until thrust first exceeds weight, then
+  dV/dt = g·((T − D)/W − 1), dS/dt = V until burnout (the curve's last point);
+* after burnout the weight is constant and the coast is the closed form of
+  the report, :func:`~tr10tui.physics.flight.coast` (B1, B2), which is the exact
+  solution of the coasting equation of motion: no numerical error there.
+
+The powered phase is integrated by classical fourth-order Runge–Kutta on a
+grid that has a node at every point of the curve (and at lift-off), with steps
+no longer than ``max_step_s``.  Between two nodes thrust and weight are
+polynomials in t, so the right-hand side is smooth and RK4 keeps its fourth
+order; at the default 2 ms step the apogee is converged to well under 0.01 ft.
+A single flight takes a few milliseconds (plain floats, no arrays).
+
+A rocket whose thrust falls back below its weight so that it stops climbing
+before burnout is outside this model (and TR-10's): that raises
+:class:`~tr10tui.errors.InputError`, as does a rocket that never lifts off.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from ..errors import InputError
+from ..physics.constants import DRAG_OZ_PER_IN2_FPS2, G_FTPS2
+from ..physics.flight import coast, coast_state
+from ..physics.rocket import Flight, single_stage
+
+__all__ = [
+    "DEFAULT_MAX_STEP_S",
+    "Comparison",
+    "ThrustCurveFlight",
+    "compare_motor",
+    "compare_with_closed_form",
+    "fly_motor",
+    "fly_thrust_curve",
+]
+
+#: Default longest RK4 step of the powered phase [s].
+DEFAULT_MAX_STEP_S = 0.002
+
+#: Number of samples of the coast in a time history.
+_COAST_SAMPLES = 200
+
+#: Ounces-force per newton (16 / 4.4482216152605).
+_OZF_PER_N = 16.0 / 4.4482216152605
+
+
+class ThrustCurveFlight(NamedTuple):
+    """Result of :func:`fly_thrust_curve` (floats; times from ignition)."""
+
+    lift_off_s: float  #: when thrust first exceeds weight [s after ignition]
+    burn_s: float  #: burnout, the curve's last point [s after ignition]
+    burnout_altitude_ft: float  #: S_B
+    burnout_velocity_fps: float  #: V_B
+    coast_altitude_ft: float  #: S_C, closed form (B1) from V_B
+    coast_time_s: float  #: t_c, closed form (B2): burnout to apogee
+    apogee_ft: float  #: S_B + S_C
+    apogee_time_s: float  #: burn_s + coast_time_s
+    max_velocity_fps: float  #: largest V on the integration grid (often before burnout)
+    burnout_weight_oz: float  #: W_I − N·W_p
+    steps: int  #: RK4 steps taken in the powered phase
+    #: Time history (``history=True``), else None: ignition, lift-off, every RK4
+    #: node to burnout, then the closed-form coast sampled to apogee.
+    time_s: np.ndarray | None = None
+    altitude_ft: np.ndarray | None = None
+    velocity_fps: np.ndarray | None = None
+    thrust_oz: np.ndarray | None = None
+    weight_oz: np.ndarray | None = None
+
+
+class Comparison(NamedTuple):
+    """Result of :func:`compare_with_closed_form`."""
+
+    average_thrust_oz: float  #: per motor: I_total / t_b
+    burn_s: float  #: t_b, the time of the curve's last point
+    closed_form: Flight  #: TR-10 on (average thrust, t_b)
+    thrust_curve: ThrustCurveFlight
+    difference_ft: float  #: closed-form apogee − thrust-curve apogee
+    difference_percent: float  #: 100 · difference_ft / thrust-curve apogee
+
+
+def _number(value, name, *, minimum=0.0, strict=False):
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number, not {value!r}", field=name) from None
+    if not math.isfinite(x) or x < minimum or (strict and x == minimum):
+        relation = "more than" if strict else "at least"
+        raise InputError(
+            f"{name} must be a finite number {relation} {minimum:g}, not {value!r}", field=name
+        )
+    return x
+
+
+def _curve(times_s, thrusts_oz, count):
+    """Python lists t, F, I of the curve with its (0, 0) start; F already × count."""
+    t = np.asarray(times_s, dtype=float).ravel()
+    f = np.asarray(thrusts_oz, dtype=float).ravel()
+    if t.size == 0 or t.size != f.size:
+        raise InputError(
+            f"the thrust curve needs as many times as thrusts, at least one "
+            f"(got {t.size} times and {f.size} thrusts)",
+            field="thrust curve",
+        )
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(f))):
+        raise InputError(
+            "the thrust curve holds a value that is not a finite number", field="thrust curve"
+        )
+    if t[0] < 0 or np.any(np.diff(t) < 0):
+        raise InputError(
+            "the thrust curve's times must start at 0 s or later and never decrease",
+            field="thrust curve",
+        )
+    if np.any(f < 0):
+        raise InputError("the thrust curve holds a negative thrust", field="thrust curve")
+    if not (t[0] == 0.0 and f[0] == 0.0):
+        t = np.concatenate(([0.0], t))
+        f = np.concatenate(([0.0], f))
+    if f[-1] != 0.0:  # no final zero: the thrust is cut off at the last point
+        t = np.append(t, t[-1])
+        f = np.append(f, 0.0)
+    f = f * count
+    impulse = np.concatenate(([0.0], np.cumsum(np.diff(t) * (f[1:] + f[:-1]) * 0.5)))
+    if not impulse[-1] > 0:
+        raise InputError("the thrust curve delivers no impulse", field="thrust curve")
+    return t.tolist(), f.tolist(), impulse.tolist()
+
+
+def fly_thrust_curve(
+    lift_off_weight_oz,
+    propellant_oz,
+    times_s,
+    thrusts_oz,
+    cda_in2,
+    sigma=1.0,
+    count=1,
+    max_step_s=DEFAULT_MAX_STEP_S,
+    history=False,
+) -> ThrustCurveFlight:
+    """Fly one stage on a real thrust curve from the pad to apogee.
+
+    Parameters
+    ----------
+    lift_off_weight_oz : float
+        W_I, the whole rocket with its motor(s) loaded [oz] (W_actual for a cluster).
+    propellant_oz : float
+        W_p of one motor [oz]; ``count`` motors burn ``count · propellant_oz``.
+    times_s, thrusts_oz : sequences of float
+        One motor's curve as a RASP file writes it: the points after the implied
+        (0, 0), the last one normally at zero thrust (its time is the burn time;
+        if the last thrust is not zero the thrust is cut off there).  A first
+        point at 0 s and repeated times (vertical steps) are allowed.  Thrust in
+        ounces-force (``EngMotor.thrusts_oz``).
+    cda_in2 : float
+        C_DA [in²]; 0 means no drag.
+    sigma : float
+        Density ratio σ, constant over the flight.
+    count : int
+        Number of identical motors burning together (a cluster).
+    max_step_s : float
+        Longest RK4 step [s] of the powered phase.
+    history : bool
+        Also return the time history arrays.
+
+    Returns
+    -------
+    ThrustCurveFlight
+
+    Raises
+    ------
+    InputError
+        Bad inputs; thrust never exceeds weight (no lift-off); the rocket stops
+        climbing before burnout.
+    """
+    w0 = _number(lift_off_weight_oz, "lift-off weight", strict=True)
+    wp_one = _number(propellant_oz, "propellant weight")
+    cda = _number(cda_in2, "drag form factor C_DA")
+    sig = _number(sigma, "density ratio", strict=True)
+    step = _number(max_step_s, "max step", strict=True)
+    if isinstance(count, bool) or int(count) != count or count < 1:
+        raise InputError(
+            f"motor count must be a whole number of 1 or more, not {count!r}", field="count"
+        )
+    count = int(count)
+    wp = count * wp_one
+    w_c = w0 - wp
+    if not w_c > 0:
+        raise InputError(
+            f"the propellant ({wp:g} oz) must weigh less than the whole rocket ({w0:g} oz)",
+            field="propellant weight",
+        )
+    t, f, impulse = _curve(times_s, thrusts_oz, count)
+    per_impulse = wp / impulse[-1]  # oz of weight lost per oz·s delivered
+    k_drag = DRAG_OZ_PER_IN2_FPS2 * sig * cda
+    g = G_FTPS2
+    n_seg = len(t) - 1
+
+    # -- on the pad: the first moment thrust exceeds weight ---------------------
+    lift_seg, lift_tau = None, 0.0
+    for k in range(n_seg):
+        h = t[k + 1] - t[k]
+        if h == 0.0:
+            continue  # a vertical step; the next segment starts at the new thrust
+        fk, ik = f[k], impulse[k]
+        s = (f[k + 1] - fk) / h
+
+        def excess(tau, fk=fk, ik=ik, s=s):
+            return fk + s * tau - (w0 - per_impulse * (ik + fk * tau + 0.5 * s * tau * tau))
+
+        if excess(0.0) > 0:
+            lift_seg, lift_tau = k, 0.0
+            break
+        if excess(h) > 0:  # exactly one crossing in (0, h]: excess is quadratic in tau
+            lo, hi = 0.0, h
+            for _ in range(200):
+                mid = 0.5 * (lo + hi)
+                if mid <= lo or mid >= hi:
+                    break
+                if excess(mid) > 0:
+                    hi = mid
+                else:
+                    lo = mid
+            lift_seg, lift_tau = k, hi
+            break
+    if lift_seg is None:
+        raise InputError(
+            f"the rocket does not lift off: thrust never exceeds weight "
+            f"(peak thrust {max(f):.3g} oz, lift-off weight {w0:.3g} oz)",
+            field="lift-off weight",
+        )
+    lift_off = t[lift_seg] + lift_tau
+
+    # -- powered flight: RK4 on each segment of the curve ------------------------
+    x = v = 0.0
+    v_max = 0.0
+    steps = 0
+    if history:
+        hist = [(0.0, 0.0, 0.0, f[0], w0)]
+        for k in range(1, lift_seg + 1):
+            hist.append((t[k], 0.0, 0.0, f[k], w0 - per_impulse * impulse[k]))
+        if lift_tau > 0.0:
+            fk, ik, q = f[lift_seg], impulse[lift_seg], lift_tau
+            s = (f[lift_seg + 1] - fk) / (t[lift_seg + 1] - t[lift_seg])
+            hist.append(
+                (lift_off, 0.0, 0.0, fk + s * q, w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
+            )
+    for k in range(lift_seg, n_seg):
+        h = t[k + 1] - t[k]
+        tau = lift_tau if k == lift_seg else 0.0
+        if h - tau <= 0.0:
+            continue
+        fk, ik = f[k], impulse[k]
+        s = (f[k + 1] - fk) / h
+        n = max(1, math.ceil((h - tau) / step - 1e-9))
+        dt = (h - tau) / n
+        half = 0.5 * dt
+        for i in range(n):
+            tau_i = tau + i * dt
+            # RK4 stages; q is the time since the start of this piece of the curve
+            q = tau_i
+            a1 = g * (
+                (fk + s * q - k_drag * v * abs(v))
+                / (w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
+                - 1.0
+            )
+            q = tau_i + half
+            wq = w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q)
+            fq = fk + s * q
+            v2 = v + half * a1
+            a2 = g * ((fq - k_drag * v2 * abs(v2)) / wq - 1.0)
+            v3 = v + half * a2
+            a3 = g * ((fq - k_drag * v3 * abs(v3)) / wq - 1.0)
+            q = tau_i + dt
+            v4 = v + dt * a3
+            a4 = g * (
+                (fk + s * q - k_drag * v4 * abs(v4))
+                / (w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
+                - 1.0
+            )
+            x += dt * (v + 2.0 * v2 + 2.0 * v3 + v4) / 6.0
+            v += dt * (a1 + 2.0 * a2 + 2.0 * a3 + a4) / 6.0
+            steps += 1
+            if v < 0.0:
+                raise InputError(
+                    f"the rocket stops climbing at about {t[k] + q:.3g} s, before burnout at "
+                    f"{t[-1]:.3g} s (its thrust falls below its weight and drag); this flight "
+                    "model does not cover a rocket falling back under thrust",
+                    field="lift-off weight",
+                )
+            if v > v_max:
+                v_max = v
+            if history:
+                hist.append(
+                    (t[k] + q, x, v, fk + s * q, w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
+                )
+    burn = t[-1]
+
+    # -- coast: closed form, exact for constant weight ---------------------------
+    area = cda * sig
+    beta_c = w_c / area if area > 0 else np.inf
+    s_c, t_c = coast(beta_c, v)
+    s_c, t_c = float(s_c), float(t_c)
+    arrays = {}
+    if history:
+        tau = np.linspace(0.0, t_c, _COAST_SAMPLES + 1)[1:]
+        gain, vel = coast_state(beta_c, v, tau)
+        power = np.array(hist, dtype=float).reshape(-1, 5)
+        arrays = dict(
+            time_s=np.concatenate((power[:, 0], burn + tau)),
+            altitude_ft=np.concatenate((power[:, 1], x + np.asarray(gain))),
+            velocity_fps=np.concatenate((power[:, 2], np.asarray(vel))),
+            thrust_oz=np.concatenate((power[:, 3], np.zeros_like(tau))),
+            weight_oz=np.concatenate((power[:, 4], np.full_like(tau, w_c))),
+        )
+    return ThrustCurveFlight(
+        lift_off_s=lift_off,
+        burn_s=burn,
+        burnout_altitude_ft=x,
+        burnout_velocity_fps=v,
+        coast_altitude_ft=s_c,
+        coast_time_s=t_c,
+        apogee_ft=x + s_c,
+        apogee_time_s=burn + t_c,
+        max_velocity_fps=v_max,
+        burnout_weight_oz=w_c,
+        steps=steps,
+        **arrays,
+    )
+
+
+def _average(times_s, thrusts_oz):
+    t, f, impulse = _curve(times_s, thrusts_oz, 1)
+    return impulse[-1] / t[-1], t[-1]
+
+
+def compare_with_closed_form(
+    lift_off_weight_oz,
+    propellant_oz,
+    times_s,
+    thrusts_oz,
+    cda_in2,
+    sigma=1.0,
+    count=1,
+    max_step_s=DEFAULT_MAX_STEP_S,
+) -> Comparison:
+    """The thrust-curve flight beside TR-10's closed form on the curve's averages.
+
+    The closed form (:func:`~tr10tui.physics.rocket.single_stage`) is given the
+    curve's average thrust T = I_total / t_b and its burn time t_b (the time of
+    the last point), with the same weight, propellant, C_DA, σ and motor count.
+    Arguments as for :func:`fly_thrust_curve`.
+
+    Returns
+    -------
+    Comparison
+        ``difference_ft`` is closed-form apogee minus thrust-curve apogee and
+        ``difference_percent`` that difference as a percentage of the
+        thrust-curve apogee (positive: the closed form predicts higher).
+
+    Raises
+    ------
+    InputError
+        As :func:`fly_thrust_curve`.
+    ValueError
+        When the average thrust does not exceed the weight (the closed form has
+        no lift-off), even though the curve's peak may lift the rocket.
+    """
+    curve = fly_thrust_curve(
+        lift_off_weight_oz, propellant_oz, times_s, thrusts_oz, cda_in2, sigma, count, max_step_s
+    )
+    average, burn = _average(times_s, thrusts_oz)
+    closed = single_stage(
+        float(lift_off_weight_oz),
+        count * float(propellant_oz),
+        count * average,
+        burn,
+        float(cda_in2),
+        float(sigma),
+    )
+    closed = Flight(*(float(v) for v in closed))
+    diff = closed.apogee_ft - curve.apogee_ft
+    return Comparison(
+        average_thrust_oz=average,
+        burn_s=burn,
+        closed_form=closed,
+        thrust_curve=curve,
+        difference_ft=diff,
+        difference_percent=100.0 * diff / curve.apogee_ft,
+    )
+
+
+def _motor_inputs(motor, empty_weight_oz, count):
+    empty = _number(empty_weight_oz, "empty weight")
+    thrusts = np.asarray(motor.thrusts_n, dtype=float) * _OZF_PER_N
+    return empty + count * motor.weight_oz, motor.propellant_oz, motor.times_s, thrusts
+
+
+def fly_motor(
+    motor,
+    empty_weight_oz,
+    cda_in2,
+    sigma=1.0,
+    count=1,
+    max_step_s=DEFAULT_MAX_STEP_S,
+    history=False,
+) -> ThrustCurveFlight:
+    """:func:`fly_thrust_curve` for a rocket of ``empty_weight_oz`` with ``count`` ``motor``\\ s.
+
+    ``motor`` is a :class:`tr10tui.catalog.eng.EngMotor` (or anything with
+    ``times_s``, ``thrusts_n``, ``propellant_oz`` and ``weight_oz``); the
+    lift-off weight is the empty weight plus ``count`` loaded motors.
+    """
+    w0, wp, times, thrusts = _motor_inputs(motor, empty_weight_oz, count)
+    return fly_thrust_curve(w0, wp, times, thrusts, cda_in2, sigma, count, max_step_s, history)
+
+
+def compare_motor(
+    motor, empty_weight_oz, cda_in2, sigma=1.0, count=1, max_step_s=DEFAULT_MAX_STEP_S
+) -> Comparison:
+    """:func:`compare_with_closed_form` for a rocket of ``empty_weight_oz`` with ``count`` ``motor``\\ s."""
+    w0, wp, times, thrusts = _motor_inputs(motor, empty_weight_oz, count)
+    return compare_with_closed_form(w0, wp, times, thrusts, cda_in2, sigma, count, max_step_s)
