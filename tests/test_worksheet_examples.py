@@ -194,3 +194,35 @@ def test_three_stage_against_the_oracle():
     assert sol.results["coast_time_s"] == pytest.approx(t_c, rel=1e-6)
     assert len(sol.stages) == 3
     assert sol.step("4.3").results
+
+
+# Report figures for a D12 (Figure 10) and the 1/4A3 (Figure 2); the D12's loaded
+# weight is the Estes_D12.eng total mass, 0.0426 kg, the 1/4A3's 0.0061 kg.
+D12 = {"T": 48.0, "tb": 1.48, "wp": 0.879, "w": 42.6 / 28.349523125}
+QA3 = {"T": 9.0, "tb": 0.24, "wp": 0.0270, "w": 6.1 / 28.349523125}
+
+
+def test_sustainer_igniting_faster_than_its_powered_terminal_speed():
+    """A D12-0 booster under a 1/4A3 sustainer: V_B1 exceeds the sustainer's √(a·β0).
+
+    The printed (C2), tanh(x + tanh⁻¹(V1/v_p)), has no value there; the rewritten
+    form must still agree with the integrated flight.
+    """
+    from tr10tui.worksheet import Stage, Worksheet
+
+    ws = Worksheet(title="fast booster, weak sustainer", body_tube="BT-20", empty_weight_oz=1.0,
+                   cd=0.75, stages=[Stage("D12-0", airframe_oz=0.6), Stage("1/4A3-3T")])
+    sol = solve(ws)
+    assert sol.ok, sol.problems
+    cda = 0.75 * BT20_AREA
+    # The sustainer's own powered terminal speed, worked out here.
+    w2 = 1.0 + QA3["w"] - 0.5 * QA3["wp"]
+    a2 = QA3["T"] / w2 - 1.0
+    v_p = (a2 * oracle.beta0_of(w2 / cda)) ** 0.5
+    v_b1 = sol.stages[0].burnout_velocity_fps
+    assert v_b1 > v_p * 1.2  # the case the printed (C2) cannot handle
+    apogee, t_c = _oracle_multistage(1.0, [(D12, 0.6), (QA3, 0.0)], 0.75)
+    assert sol.results["apogee_ft"] == pytest.approx(apogee, rel=1e-6)
+    assert sol.results["coast_time_s"] == pytest.approx(t_c, rel=1e-6)
+    # It slows while it burns: faster than its terminal speed, drag beats thrust.
+    assert sol.stages[1].burnout_velocity_fps < v_b1
