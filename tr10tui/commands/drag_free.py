@@ -1,0 +1,40 @@
+"""``tr10tui drag-free FILE``: Experiment 1, the altitude with and without drag."""
+
+from ..studies.experiments import drag_comparison, flights_from_table
+from ._study_common import add_file, add_json, load_rocket, print_json
+
+NAME = "drag-free"
+HELP = "Experiment 1: the apogee with drag beside the drag-free one, and what drag costs"
+
+
+def add_arguments(parser) -> None:
+    parser.epilog = ("The drag-free flight is the closed forms with C_DA = 0; for one stage its "
+                     "apogee is the report's 1/2 (T/W)(T/W - 1) g t_b^2, W the average weight "
+                     "while thrusting. Measured apogees from the file's [[flights]] are shown "
+                     "beside them.")
+    add_file(parser)
+    add_json(parser)
+
+
+def run(args) -> int:
+    _path, ws, rocket = load_rocket(args.file)
+    result = drag_comparison(rocket, flights_from_table(ws.extra.get("flights")))
+    if args.json:
+        print_json(result.to_json())
+        return 0
+    print(f"{rocket.title}: with and without drag (Experiment 1)")
+    rows = (("burnout altitude S_B", "burnout_altitude_ft", "ft", 0),
+            ("burnout velocity V_B", "burnout_velocity_fps", "ft/s", 0),
+            ("coast altitude S_C", "coast_altitude_ft", "ft", 0),
+            ("coast time t_c", "coast_time_s", "s", 2),
+            ("apogee", "apogee_ft", "ft", 0))
+    print(f"  {'':<22}{'with drag':>12}{'drag-free':>12}")
+    for label, key, unit, d in rows:
+        print(f"  {label:<22}{result.real[key]:>8.{d}f} {unit:<4}{result.drag_free[key]:>7.{d}f} {unit}")
+    if result.formula_ft is not None:
+        print(f"  the report's formula 1/2 (T/W)(T/W - 1) g t_b^2 = {result.formula_ft:.0f} ft")
+    print(f"  drag costs {result.drag_cost_ft:.0f} ft, {result.drag_cost_percent:.0f}% of the "
+          "drag-free apogee")
+    for a in result.measured_apogees_ft:
+        print(f"  measured: {a:g} ft")
+    return 0

@@ -1,0 +1,36 @@
+"""``tr10tui optimize-weight FILE``: the ballast that gives the highest apogee."""
+
+from ..studies.optimize import optimum_weight
+from ._study_common import add_file, add_json, load_rocket, print_json
+
+NAME = "optimize-weight"
+HELP = "the lift-off weight (ballast added) that gives the highest apogee with the worksheet's motor"
+
+_EPILOG = (
+    "Ballast is weight added to the empty weight (it rides every stage). --json prints "
+    '{"ballast_oz", "best_lift_off_weight_oz", "apogee_ft", "already_heavier", '
+    '"optimum_lift_off_weight_oz", "message", ...}. When the rocket is already heavier than '
+    "the optimum, ballast_oz is 0, best_lift_off_weight_oz is the rocket's own weight, "
+    "already_heavier is true and optimum_lift_off_weight_oz the lighter optimum.")
+
+
+def add_arguments(parser) -> None:
+    parser.epilog = _EPILOG
+    add_file(parser)
+    add_json(parser)
+
+
+def run(args) -> int:
+    _path, _ws, rocket = load_rocket(args.file)
+    result = optimum_weight(rocket)
+    if args.json:
+        print_json(result.to_json())
+        return 0
+    print(f"{rocket.title}: optimum weight")
+    print(f"  now        {result.current_lift_off_weight_oz:6.2f} oz lift-off weight, "
+          f"apogee {result.current_apogee_ft:.0f} ft")
+    print(f"  optimum    {result.optimum_lift_off_weight_oz:6.2f} oz")
+    print(f"  ballast    {result.ballast_oz:6.2f} oz  ->  {result.best_lift_off_weight_oz:.2f} oz, "
+          f"apogee {result.apogee_ft:.0f} ft, coast {result.coast_time_s:.1f} s")
+    print(f"  {result.message}")
+    return 0

@@ -1,0 +1,70 @@
+"""``tr10tui sweep FILE PARAMETER``: one input over a range, apogee and coast time for each."""
+
+from ..studies.settings import settings
+from ..studies.sweeps import PARAMETERS, sweep
+from ._study_common import add_file, add_json, fmt, load_rocket, number, print_json, setting, whole
+
+NAME = "sweep"
+HELP = "trade study: sweep one input (empty-weight, cd, diameter, motor, temperature, ...) over a range"
+
+_EPILOG = (
+    "PARAMETER is one of: " + ", ".join(PARAMETERS) + ". Units: empty-weight oz, diameter in, "
+    "temperature °F, site-altitude ft. Without --from/--to a range around the worksheet's value "
+    "is used; defaults are also read from the file's [studies.sweep] table. --json prints "
+    '{"values", "apogee_ft", "coast_time_s", "current_value", ...}; a value the rocket cannot '
+    "fly gives null and is named in \"problems\". The diameter sweep holds the worksheet's C_D; "
+    "the motor sweep replaces one stage's motor (--stage) by every catalogue motor.")
+
+
+def add_arguments(parser) -> None:
+    parser.epilog = _EPILOG
+    add_file(parser)
+    parser.add_argument("parameter", nargs="?", default=None, choices=list(PARAMETERS),
+                        help="the input to sweep")
+    parser.add_argument("--from", dest="start", type=number, default=None, metavar="X",
+                        help="first value")
+    parser.add_argument("--to", dest="stop", type=number, default=None, metavar="X",
+                        help="last value")
+    parser.add_argument("--points", type=whole, default=None, metavar="N",
+                        help="values from --from to --to (default 21)")
+    parser.add_argument("--stage", type=whole, default=None, metavar="K",
+                        help="for a motor sweep: which stage (default 1)")
+    add_json(parser)
+
+
+def run(args) -> int:
+    _path, ws, rocket = load_rocket(args.file)
+    saved = settings(ws, "studies", "sweep")
+    parameter = setting(args, "parameter", saved, "parameter", None)
+    if parameter is None:
+        from ..errors import InputError
+
+        raise InputError("say which input to sweep: " + ", ".join(PARAMETERS))
+    same = saved.get("parameter") == parameter
+    result = sweep(rocket, parameter,
+                   start=args.start if args.start is not None else (saved.get("start") if same else None),
+                   stop=args.stop if args.stop is not None else (saved.get("stop") if same else None),
+                   points=setting(args, "points", saved if same else {}, "points", 21),
+                   stage=setting(args, "stage", saved if same else {}, "stage", 1))
+    if args.json:
+        print_json(result.to_json())
+        return 0
+    unit = f" [{result.unit}]" if result.unit else ""
+    print(f"{rocket.title}: {result.label} sweep")
+    print(f"  {result.label + unit:>28}{'apogee':>10}{'coast':>8}")
+    for i, x in enumerate(result.values):
+        shown = result.labels[i] if result.labels else f"{x:g}"
+        mark = "*" if result.labels and result.current_value == i else " "
+        print(f"  {mark}{shown:>27}{fmt(float(result.apogee_ft[i]), 0, 'ft'):>10}"
+              f"{fmt(float(result.coast_time_s[i]), 2, 's'):>8}")
+    now = result.labels[int(result.current_value)] if result.labels and result.current_value is not None \
+        else fmt(result.current_value, 4 if result.unit in ("", "in") else 2, result.unit)
+    print(f"  worksheet: {result.label} {now}: apogee {result.current_apogee_ft:.0f} ft, "
+          f"coast {result.current_coast_time_s:.2f} s")
+    best = result.best
+    if best is not None:
+        where = result.labels[int(best[0])] if result.labels else f"{best[0]:g} {result.unit}".rstrip()
+        print(f"  highest in the sweep: {best[1]:.0f} ft at {where}")
+    for p in result.problems():
+        print(f"  cannot fly: {p}")
+    return 0

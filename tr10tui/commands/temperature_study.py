@@ -1,0 +1,57 @@
+"""``tr10tui temperature-study FILE``: Experiment 4, apogee against launch temperature."""
+
+import numpy as np
+
+from ..studies.experiments import flights_from_table, temperature_study
+from ._study_common import add_file, add_json, fmt, load_rocket, number, print_json
+
+NAME = "temperature-study"
+HELP = "Experiment 4: apogee against launch temperature at the site; Denver and Pike's Peak"
+
+
+def add_arguments(parser) -> None:
+    parser.epilog = ("Air density from the site altitude and the temperature (the report's "
+                     "Figure 9 correction). Measured flights of the file's [[flights]] table are "
+                     "listed at their temperature_f (the worksheet's when they give none). The "
+                     "report's cases are flown with this rocket; the report's own apogees are for "
+                     "its 1-ounce A8-4 sample rocket (worksheets/denver.toml).")
+    add_file(parser)
+    parser.add_argument("--from", dest="start", type=number, default=-20.0, metavar="F",
+                        help="lowest temperature [°F] (default -20)")
+    parser.add_argument("--to", dest="stop", type=number, default=110.0, metavar="F",
+                        help="highest temperature [°F] (default 110)")
+    parser.add_argument("--step", type=number, default=10.0, metavar="F",
+                        help="temperature step [°F] (default 10)")
+    parser.add_argument("--site-ft", type=number, default=None, metavar="FT",
+                        help="launch-site altitude [ft] (default: the worksheet's)")
+    add_json(parser)
+
+
+def run(args) -> int:
+    from ..errors import InputError
+
+    _path, ws, rocket = load_rocket(args.file)
+    if not args.step > 0 or args.stop < args.start:
+        raise InputError("--step must be more than zero and --to at least --from")
+    count = int(np.floor((args.stop - args.start) / args.step + 1e-9)) + 1
+    if count > 100_000:
+        raise InputError("too many temperatures: use a larger --step")
+    temps = args.start + args.step * np.arange(count)
+    result = temperature_study(rocket, temps, flights_from_table(ws.extra.get("flights")),
+                               site_altitude_ft=args.site_ft)
+    if args.json:
+        print_json(result.to_json())
+        return 0
+    print(f"{rocket.title}: apogee against launch temperature at {result.site_altitude_ft:,.0f} ft")
+    print(f"  {'°F':>6}{'apogee':>10}{'coast':>8}")
+    for t, a, c in zip(result.temperatures_f, result.apogee_ft, result.coast_time_s, strict=True):
+        print(f"  {t:6g}{fmt(float(a), 0, 'ft'):>10}{fmt(float(c), 2, 's'):>8}")
+    cur = result.current
+    print(f"  this worksheet ({cur.altitude_ft:,.0f} ft, {cur.temperature_f:g} °F, sigma "
+          f"{cur.sigma:.3f}): {cur.apogee_ft:.0f} ft")
+    for c in result.cases:
+        report = f" (the report, for its own rocket: {c.report_apogee_ft:.0f} ft)" if c.report_apogee_ft else ""
+        print(f"  {c.name}: sigma {c.sigma:.3f}, apogee {c.apogee_ft:.0f} ft{report}")
+    for t, a, note in result.flights:
+        print(f"  measured at {t:g} °F: {a:g} ft{(' — ' + note) if note else ''}")
+    return 0
