@@ -26,6 +26,10 @@ polynomials in t, so the right-hand side is smooth and RK4 keeps its fourth
 order; at the default 2 ms step the apogee is converged to well under 0.01 ft.
 A single flight takes a few milliseconds (plain floats, no arrays).
 
+An upper stage lights at the burnout of the stage below, already moving
+(``initial_altitude_ft``, ``initial_velocity_fps``): it has no pad to wait on.
+:func:`fly_stages` chains the stages that way, as TR-10's (C1)/(C2) do.
+
 A rocket whose thrust falls back below its weight so that it stops climbing
 before burnout is outside this model (and TR-10's): that raises
 :class:`~tr10tui.errors.InputError`, as does a rocket that never lifts off.
@@ -46,10 +50,13 @@ from ..physics.rocket import Flight, single_stage
 __all__ = [
     "DEFAULT_MAX_STEP_S",
     "Comparison",
+    "StageCurve",
+    "StagedFlight",
     "ThrustCurveFlight",
     "compare_motor",
     "compare_with_closed_form",
     "fly_motor",
+    "fly_stages",
     "fly_thrust_curve",
 ]
 
@@ -154,8 +161,10 @@ def fly_thrust_curve(
     count=1,
     max_step_s=DEFAULT_MAX_STEP_S,
     history=False,
+    initial_altitude_ft=0.0,
+    initial_velocity_fps=0.0,
 ) -> ThrustCurveFlight:
-    """Fly one stage on a real thrust curve from the pad to apogee.
+    """Fly one stage on a real thrust curve from the pad (or from a moving start) to apogee.
 
     Parameters
     ----------
@@ -179,6 +188,16 @@ def fly_thrust_curve(
         Longest RK4 step [s] of the powered phase.
     history : bool
         Also return the time history arrays.
+    initial_altitude_ft, initial_velocity_fps : float
+        Where the stage ignites: an upper stage lights at the burnout of the
+        stage below, already moving (zero or more each).  With a velocity above
+        zero there is no pad: the integration starts at ignition from that state
+        (``lift_off_s`` is 0) and the thrust may fall below weight and drag for a
+        while, as long as the stage keeps climbing.  With zero velocity the
+        stage waits, held as on the pad, until thrust exceeds weight.  Altitudes
+        in the result (burnout, apogee, history) include ``initial_altitude_ft``;
+        ``lift_off_weight_oz`` is then the weight at this stage's ignition (the
+        stages below dropped, those above still full).
 
     Returns
     -------
@@ -195,6 +214,8 @@ def fly_thrust_curve(
     cda = _number(cda_in2, "drag form factor C_DA")
     sig = _number(sigma, "density ratio", strict=True)
     step = _number(max_step_s, "max step", strict=True)
+    x0 = _number(initial_altitude_ft, "initial altitude")
+    v0 = _number(initial_velocity_fps, "initial velocity")
     if isinstance(count, bool) or int(count) != count or count < 1:
         raise InputError(
             f"motor count must be a whole number of 1 or more, not {count!r}", field="count"
@@ -214,8 +235,8 @@ def fly_thrust_curve(
     n_seg = len(t) - 1
 
     # -- on the pad: the first moment thrust exceeds weight ---------------------
-    lift_seg, lift_tau = None, 0.0
-    for k in range(n_seg):
+    lift_seg, lift_tau = (0, 0.0) if v0 > 0.0 else (None, 0.0)
+    for k in range(n_seg if lift_seg is None else 0):
         h = t[k + 1] - t[k]
         if h == 0.0:
             continue  # a vertical step; the next segment starts at the new thrust
@@ -249,18 +270,18 @@ def fly_thrust_curve(
     lift_off = t[lift_seg] + lift_tau
 
     # -- powered flight: RK4 on each segment of the curve ------------------------
-    x = v = 0.0
-    v_max = 0.0
+    x, v = x0, v0
+    v_max = v0
     steps = 0
     if history:
-        hist = [(0.0, 0.0, 0.0, f[0], w0)]
+        hist = [(0.0, x0, v0, f[0], w0)]
         for k in range(1, lift_seg + 1):
-            hist.append((t[k], 0.0, 0.0, f[k], w0 - per_impulse * impulse[k]))
+            hist.append((t[k], x0, 0.0, f[k], w0 - per_impulse * impulse[k]))
         if lift_tau > 0.0:
             fk, ik, q = f[lift_seg], impulse[lift_seg], lift_tau
             s = (f[lift_seg + 1] - fk) / (t[lift_seg + 1] - t[lift_seg])
             hist.append(
-                (lift_off, 0.0, 0.0, fk + s * q, w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
+                (lift_off, x0, 0.0, fk + s * q, w0 - per_impulse * (ik + fk * q + 0.5 * s * q * q))
             )
     for k in range(lift_seg, n_seg):
         h = t[k + 1] - t[k]
@@ -343,6 +364,105 @@ def fly_thrust_curve(
         burnout_weight_oz=w_c,
         steps=steps,
         **arrays,
+    )
+
+
+class StageCurve(NamedTuple):
+    """One stage for :func:`fly_stages`: its weight at ignition and its motors' curve."""
+
+    ignition_weight_oz: float  #: the whole vehicle when this stage lights (stages below dropped)
+    propellant_oz: float  #: W_p of one motor [oz]
+    times_s: tuple  #: one motor's curve, as for :func:`fly_thrust_curve`
+    thrusts_oz: tuple
+    count: int = 1  #: identical motors burning together
+
+
+class StagedFlight(NamedTuple):
+    """Result of :func:`fly_stages`: the stages one after another, then the top stage's coast.
+
+    Times are from the first stage's ignition; altitudes above the pad.
+    """
+
+    stages: tuple  #: one :class:`ThrustCurveFlight` per stage (times from its own ignition)
+    lift_off_s: float  #: when the first stage's thrust first exceeds the weight
+    burn_s: float  #: the top stage's burnout (the sum of the stages' burn times)
+    burnout_altitude_ft: float  #: the top stage's burnout altitude
+    burnout_velocity_fps: float  #: the top stage's burnout velocity
+    coast_altitude_ft: float
+    coast_time_s: float  #: top-stage burnout to apogee
+    apogee_ft: float
+    apogee_time_s: float
+    max_velocity_fps: float
+    steps: int
+
+
+def fly_stages(stages, cda_in2, sigma=1.0, max_step_s=DEFAULT_MAX_STEP_S) -> StagedFlight:
+    """Fly a multi-stage rocket on its stages' real curves, as TR-10 chains (C1)/(C2).
+
+    Each stage lights the moment the one below burns out, at that stage's
+    burnout altitude and velocity, and carries the vehicle as it then is: the
+    stages below dropped, those above still full (``StageCurve.ignition_weight_oz``,
+    the worksheet's step-1 weights).  The first stage starts on the pad
+    (:func:`fly_thrust_curve`'s lift-off rule); the top stage's coast is the
+    closed form (B1), (B2), exact for the constant coasting weight.
+
+    Parameters
+    ----------
+    stages : sequence of :class:`StageCurve` (or 5-tuples in that order)
+        First stage first; one stage is a plain :func:`fly_thrust_curve`.
+    cda_in2, sigma, max_step_s
+        As for :func:`fly_thrust_curve`, the same for every stage.
+
+    Raises
+    ------
+    InputError
+        As :func:`fly_thrust_curve`, the message starting with the stage
+        ("stage 2: the rocket stops climbing ...") when there are several.
+    """
+    stages = [StageCurve(*s) for s in stages]
+    if not stages:
+        raise InputError("a rocket needs at least one stage", field="stage")
+    flights = []
+    altitude = velocity = elapsed = 0.0
+    v_max = 0.0
+    steps = 0
+    for k, st in enumerate(stages, start=1):
+        try:
+            flight = fly_thrust_curve(
+                st.ignition_weight_oz,
+                st.propellant_oz,
+                st.times_s,
+                st.thrusts_oz,
+                cda_in2,
+                sigma,
+                st.count,
+                max_step_s,
+                initial_altitude_ft=altitude,
+                initial_velocity_fps=velocity,
+            )
+        except InputError as err:
+            if len(stages) == 1:
+                raise
+            raise InputError(f"stage {k}: {err}", field=err.field) from None
+        flights.append(flight)
+        altitude, velocity = flight.burnout_altitude_ft, flight.burnout_velocity_fps
+        v_max = max(v_max, flight.max_velocity_fps)
+        steps += flight.steps
+        if k < len(stages):
+            elapsed += flight.burn_s
+    top = flights[-1]
+    return StagedFlight(
+        stages=tuple(flights),
+        lift_off_s=flights[0].lift_off_s,
+        burn_s=elapsed + top.burn_s,
+        burnout_altitude_ft=top.burnout_altitude_ft,
+        burnout_velocity_fps=top.burnout_velocity_fps,
+        coast_altitude_ft=top.coast_altitude_ft,
+        coast_time_s=top.coast_time_s,
+        apogee_ft=top.apogee_ft,
+        apogee_time_s=elapsed + top.apogee_time_s,
+        max_velocity_fps=v_max,
+        steps=steps,
     )
 
 
