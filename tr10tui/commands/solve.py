@@ -6,6 +6,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..worksheet import load, sample_problem, solve
+from ..worksheet.curves import thrust_curve_flight
 from ..worksheet.render import page_lines, to_markdown
 
 NAME = "solve"
@@ -39,22 +40,26 @@ def run(args) -> int:
     sol = solve(ws, base_dir=path.parent)
     if not sol.ok:
         raise InputError(f"{path}: " + "; ".join(f"{p.field}: {p.message}" for p in sol.problems))
+    curve = thrust_curve_flight(sol, base_dir=path.parent)  # None unless every stage has a curve
     if args.json:
-        print(json.dumps(sol.to_json(), indent=2))
+        data = sol.to_json()
+        if curve is not None:
+            data["thrust_curve"] = curve
+        print(json.dumps(data, indent=2))
     elif args.markdown:
-        sys.stdout.write(to_markdown(sol))
+        sys.stdout.write(to_markdown(sol, curve))
     else:
-        print_solution(sol)
+        print_solution(sol, curve)
     return 0
 
 
-def print_solution(sol) -> None:
+def print_solution(sol, thrust_curve=None) -> None:
     """Print a solution page with rich (plain text when not on a terminal)."""
     from rich.console import Console
     from rich.text import Text
 
     console = Console(highlight=False)
-    for kind, text in page_lines(sol):
+    for kind, text in page_lines(sol, thrust_curve):
         if kind == "step":
             console.print()
         if kind == "verdict":

@@ -3,6 +3,7 @@
 No rich here; the command line adds colour on top of :func:`page_lines`.
 """
 
+from .curves import summary_line
 from .solve import Solution, Step
 
 
@@ -17,9 +18,12 @@ def _report_line(step: Step) -> str | None:
     return "Model vs report: " + "; ".join(parts) if parts else None
 
 
-def page_lines(sol: Solution) -> list[tuple[str, str]]:
+def page_lines(sol: Solution, thrust_curve: dict | None = None) -> list[tuple[str, str]]:
     """(kind, text) pairs: kind is 'title', 'step', 'formula', 'line', 'note', 'result',
-    'blocked', 'verdict', 'summary' or 'problem', for a renderer to style."""
+    'blocked', 'verdict', 'summary' or 'problem', for a renderer to style.
+
+    ``thrust_curve`` is :func:`tr10tui.worksheet.curves.thrust_curve_flight`'s
+    result, shown as a note after the summary when given."""
     out = [("title", sol.worksheet.title)]
     for p in sol.problems:
         out.append(("problem", f"{p.field}: {p.message}"))
@@ -47,13 +51,16 @@ def page_lines(sol: Solution) -> list[tuple[str, str]]:
         r = sol.results
         out.append(("summary", f"Apogee {r['apogee_ft']:.0f} ft, coast time {r['coast_time_s']:.1f} s: "
                                f"{sol.verdict.headline.lower()}"))
+        curve_line = summary_line(thrust_curve)
+        if curve_line:
+            out.append(("note", curve_line))
     return out
 
 
-def to_markdown(sol: Solution) -> str:
+def to_markdown(sol: Solution, thrust_curve: dict | None = None) -> str:
     """The solution page as Markdown, for handouts and lab notebooks."""
     lines = []
-    for kind, text in page_lines(sol):
+    for kind, text in page_lines(sol, thrust_curve):
         if kind == "title":
             lines += [f"# {text}", ""]
         elif kind == "problem":

@@ -122,6 +122,10 @@ class MotorData:
     discontinued: bool
     charts_as: str
     source: str
+    #: A .eng file's "P": no ejection charge (delay_s is NaN on a top stage without a delay).
+    plugged: bool = False
+    #: Sentences for step 1 (a motor file's figures, how its delay was chosen).
+    notes: tuple = ()
 
 
 @dataclass
@@ -310,46 +314,128 @@ def _designation(motor, delay) -> str:
 
 
 def _motor_from_file(ck: _Checker, stage: Stage, k: int, n: int, base_dir) -> MotorData | None:
+    """A stage's motor from its RASP .eng file (the curve's I/t_b and t_b), or None.
+
+    The delay, in order: ``delay_s`` or a delay in ``motor`` ("C6-5"), which
+    must be one the file lists (any time for a plugged motor: a timer or
+    altimeter); the delay in the file's designation ("B6-0"); the file's only
+    delay; 0 for a lower stage made as a booster; none for a plugged top stage
+    (step 8 then says it has no ejection charge).  Otherwise the stage must say.
+    """
     where = f"stage[{k}]"
     prefix = _stage_words(k, n)
+    from ..catalog.eng import EngFileError
+    from .curves import _shown, stage_motor
+
+    shown = _shown(stage.motor_file)
     try:
-        from ..catalog import eng
-    except ImportError:  # pragma: no cover - eng support ships with the package
-        ck.add(f"{where}.motor_file", f"{prefix}motor files are not supported", "motor")
+        _, chosen = stage_motor(stage, base_dir)
+    except EngFileError as err:
+        ck.add(f"{where}.motor_file", f"{prefix}motor file {err}", "motor")
         return None
-    path = Path(stage.motor_file).expanduser()
-    if not path.is_absolute() and base_dir is not None:
-        path = Path(base_dir) / path
-    try:
-        motors = eng.read_eng(path)
-        chosen = eng.find_motor(motors, stage.motor) if stage.motor else motors[0]
     except (Tr10Error, ValueError, OSError) as err:
-        ck.add(f"{where}.motor_file", f"{prefix}{err}", "motor")
+        ck.add(f"{where}.motor", f"{prefix}{err}", "motor")
         return None
-    delays = tuple(sorted(int(d) for d in chosen.delays))
-    delay = stage.delay_s
-    if delay is None:
-        delay = delays[0] if len(delays) == 1 else None
-    if delay is None:
-        choices = ", ".join(str(d) for d in delays) or "none (plugged)"
-        ck.add(f"{where}.delay_s",
-               f"{prefix}say which delay the {chosen.designation} has (delay_s); the file lists {choices}",
-               "delay")
+    base_name = _eng_base(chosen.designation)
+    named = _eng_delay(chosen.designation)  # "C6-0" carries its delay in its name
+    delays = sorted(set(chosen.delays) | ({named} if named is not None else set()))
+    asked = None
+    name = (stage.motor or "").strip()
+    if name and name.lower() != chosen.designation.lower():
+        asked = _eng_delay(name)
+    # A bad delay is a problem of its own (group "delay"): the motor's weights and
+    # thrust still fill steps 1-4, so the motor is returned with a NaN delay.
+    bad_delay = False
+    given = ck.number(stage.delay_s, f"{where}.delay_s", f"{prefix}delay", "seconds", "delay",
+                      required=False, allow_zero=True)
+    if stage.delay_s is not None and given is None:
+        bad_delay = True
+    if given is not None and asked is not None and given != asked:
+        ck.add(f"{where}.delay_s", f"{prefix}delay_s = {fmt.given(given)} s disagrees with the "
+               f"{asked} s delay in motor = {name!r}: give one of them", "delay")
+        bad_delay = True
+    explicit = given if given is not None else asked
+    notes = [f"{chosen.designation} from {shown}: average thrust = impulse/burn time = "
+             f"{chosen.total_impulse_ns:.3f} N·s / {fmt.given(chosen.burn_s)} s = "
+             f"{chosen.average_thrust_oz:.2f} oz; weight {chosen.weight_oz:.3f} oz, propellant "
+             f"{chosen.propellant_oz:.3f} oz"]
+    plugged = chosen.plugged
+    top = k == n
+    if bad_delay:
         delay = math.nan
+    elif explicit is not None:
+        delay = float(explicit)
+        if not plugged and explicit not in delays:
+            field_path = f"{where}.delay_s" if given is not None else f"{where}.motor"
+            ck.add(field_path, f"{prefix}the {chosen.designation} in {shown} is made with "
+                   f"{_delay_words(delays)}, not {fmt.given(explicit)} s", "delay")
+            delay = math.nan
+        if plugged:
+            notes.append(f"{shown} marks the {chosen.designation} plugged (P): it has no ejection "
+                         f"charge; the {fmt.given(delay)} s delay is taken as the time your own "
+                         "deployment (a timer or altimeter) fires after burnout")
+    elif plugged and top and not named:
+        delay = math.nan
+        notes.append(f"{shown} marks the {chosen.designation} plugged (P): it has no ejection "
+                     "charge (give delay_s to check a timer or altimeter instead)")
+    elif named is not None:
+        delay = float(named)
+        if plugged and named:
+            notes.append(f"{shown} marks the {chosen.designation} plugged (P), but its name gives "
+                         f"a {named} s delay: the {named} s delay is used")
+    elif len(delays) == 1:
+        delay = float(delays[0])
+    elif not top and (plugged or 0 in delays):
+        delay = 0.0
+        notes.append(f"a lower stage: the {chosen.designation} is taken as a booster (-0) that "
+                     "lights the stage above at burnout")
+    else:
+        ck.add(f"{where}.delay_s", f"{prefix}say which delay the {chosen.designation} in {shown} "
+               f"has: it is made with {_delay_words(delays)}; write motor = "
+               f'"{base_name}-{delays[-1]}" or delay_s = {delays[-1]}', "delay")
+        delay = math.nan
+    if math.isnan(delay) or (plugged and explicit is not None):
+        designation = chosen.designation
+    else:
+        designation = f"{base_name}-{fmt.given(delay)}"
     return MotorData(
-        designation=chosen.designation if math.isnan(delay) else f"{chosen.designation.split('-')[0]}-{int(delay)}",
-        code=chosen.designation,
-        delay_s=float(delay),
-        delays=delays,
+        designation=designation,
+        code=base_name,
+        delay_s=delay,
+        delays=tuple(delays),
         weight_oz=chosen.weight_oz,
         propellant_oz=chosen.propellant_oz,
         thrust_oz=chosen.average_thrust_oz,
         burn_s=chosen.burn_s,
         figures=(),
         discontinued=False,
-        charts_as=chosen.designation,
+        charts_as=base_name,
         source=str(stage.motor_file),
+        plugged=plugged,
+        notes=tuple(notes),
     )
+
+
+def _eng_base(designation: str) -> str:
+    """A .eng designation without a trailing ``-delay`` (``C6-0`` → ``C6``)."""
+    head, sep, tail = designation.strip().rpartition("-")
+    if sep and head and (tail.isdigit() or tail.upper() == "P"):
+        return head
+    return designation.strip()
+
+
+def _eng_delay(designation: str) -> int | None:
+    """The delay a designation carries (``C6-5`` → 5), or None."""
+    head, sep, tail = designation.strip().rpartition("-")
+    return int(tail) if sep and head and tail.isdigit() else None
+
+
+def _delay_words(delays) -> str:
+    if not delays:
+        return "no delay (plugged)"
+    if len(delays) == 1:
+        return f"a {delays[0]} s delay"
+    return "delays of " + ", ".join(str(d) for d in delays[:-1]) + f" or {delays[-1]} s"
 
 
 def _check(ws: Worksheet, base_dir):
@@ -530,6 +616,7 @@ def _fill_step1(s1: Step, ws: Worksheet, v, ignition, rep) -> None:
         s1.lines.append(f"    Propellant weight = {fmt.number(m.propellant_oz, 3)} oz.{each}")
         if airframes[k - 1]:
             s1.lines.append(f"    Booster airframe = {fmt.given(airframes[k - 1])} oz.")
+        s1.notes.extend(m.notes)
     lift_off = ignition[0]
     c1 = counts[0]
     if n == 1 and c1 == 1:
@@ -745,7 +832,7 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None
         "coast_altitude_ft": s_c,
         "coast_time_s": t_c,
         "apogee_ft": apogee,
-        "delay_s": top.delay_s,
+        "delay_s": verdict.delay_s,
         "recommended_delay_s": verdict.recommended_delay_s,
         "recommended_motor": verdict.recommended_designation,
         "ejection_altitude_ft": verdict.ejection_altitude_ft,
@@ -754,6 +841,8 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None
 
 
 def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
+    if math.isnan(top.delay_s):
+        return _no_ejection(top, t_c, apogee)
     delay = top.delay_s
     gain, v_eject = physics.coast_state(beta_c, v_b, delay)
     eject_alt, v_eject = s_b + float(gain), float(v_eject)
@@ -802,6 +891,15 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
         msg += " (Some of these motors are no longer made.)"
     return Verdict(kind, headline, msg, delay, t_c, None if best is None else float(best), best_name,
                    eject_alt, v_eject)
+
+
+def _no_ejection(top: MotorData, t_c, apogee) -> Verdict:
+    """A plugged top-stage motor: no ejection charge.  The verdict's delay_s is t_c,
+    when a timer or altimeter should deploy the recovery system (at apogee)."""
+    msg = (f"The {top.designation} is plugged: it has no ejection charge, so the motor will not "
+           f"deploy the recovery system. Apogee, {apogee:.0f} ft, comes {t_c:.1f} s after burnout: "
+           "deploy it then by other means (a timer or an altimeter).")
+    return Verdict("plugged", "NO EJECTION CHARGE", msg, t_c, t_c, None, None, apogee, 0.0)
 
 
 def _suffix(designation: str) -> str:
