@@ -14,9 +14,16 @@ def add_arguments(parser):
         action="store_true",
         help="print the catalogue as a JSON list of objects instead of a table",
     )
+    parser.add_argument(
+        "--user",
+        action="store_true",
+        help="list the .eng files in your motor folder instead (TR10TUI_MOTOR_DIR moves it)",
+    )
 
 
 def run(args) -> int:
+    if args.user:
+        return _run_user(args)
     motors = all_motors()
     if args.json:
         print(json.dumps([motor_record(m) for m in motors], indent=2, ensure_ascii=False))
@@ -106,3 +113,58 @@ def format_table(motors) -> str:
         "  pages; weights from its worked examples or, where it gives none, a RASP .eng file."
     )
     return "\n".join(out)
+
+
+def _run_user(args) -> int:
+    """``--user``: the motors of the user's folder, and the files left out (exit 0)."""
+    from ..catalog.user_motors import ENV_VAR, scan_user_motors, user_motor_dir
+    from .motor_info import summary
+
+    folder = user_motor_dir()
+    found, errors = scan_user_motors(folder)
+    if args.json:
+        records = [
+            {"file": str(path), **summary(m), "manufacturer": m.manufacturer, "plugged": m.plugged}
+            for path, m in found
+        ]
+        data = {"folder": str(folder), "motors": records, "errors": errors}
+        print(json.dumps(data, indent=2, ensure_ascii=False))
+        return 0
+    print(f"Your motor folder: {folder}  (set {ENV_VAR} to use another)")
+    if not found:
+        state = "" if folder.is_dir() else " (it does not exist yet: create it)"
+        print(f"No motors there{state}. Put RASP .eng thrust-curve files from thrustcurve.org in it.")
+    else:
+        files = len({path for path, _ in found})
+        print(format_user_table(found))
+        print(f"{len(found)} motor{'s' if len(found) != 1 else ''} in {files} "
+              f"file{'s' if files != 1 else ''}.")
+    for error in errors:
+        print(f"left out: {error}")
+    return 0
+
+
+def format_user_table(found) -> str:
+    """The user's motors as a plain-text table: one motor a line, with its file's name."""
+    rows = [("motor", "maker", "class", "T oz", "t_b s", "W_p oz", "weight oz", "delays", "file")]
+    for path, m in found:
+        rows.append((
+            m.designation,
+            m.manufacturer,
+            m.impulse_class,
+            f"{m.average_thrust_oz:.2f}",
+            f"{m.burn_s:.2f}",
+            f"{m.propellant_oz:.4f}",
+            f"{m.weight_oz:.2f}",
+            m.delay_text + (" (plugged)" if m.plugged else ""),
+            path.name,
+        ))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    numeric = {3, 4, 5, 6}
+    lines = []
+    for row in rows:
+        cells = (c.rjust(w) if i in numeric else c.ljust(w)
+                 for i, (c, w) in enumerate(zip(row, widths, strict=True)))
+        lines.append("  ".join(cells).rstrip())
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
