@@ -282,15 +282,16 @@ def fly_stack(empty_weight_oz, stages, cda_in2, sigma=1.0) -> StackFlight:
             a_first = a
             lifts = (w_thrust > 0) & (a > 0) & np.isfinite(a)
             why[~lifts] = NO_LIFT_OFF
-            sel = np.flatnonzero(lifts)
+            sel = _selection(lifts)
             gain, v_out = burnout(beta_t[sel], a[sel], t_b[sel])  # (A1), (A2)
         else:
             flying = why == FLIES
             climbs = flying & _climbs_to_burnout(beta_t, a, t_b, velocity)
             why[flying & ~climbs] = STOPS_CLIMBING
-            sel = np.flatnonzero(climbs)
+            sel = _selection(climbs)
             gain, v_out, stopped = _upper_stage(beta_t[sel], a[sel], t_b[sel], velocity[sel])
             if stopped.any():
+                sel = np.arange(size)[sel]
                 why[sel[stopped]] = STOPS_CLIMBING
                 sel, gain, v_out = sel[~stopped], gain[~stopped], v_out[~stopped]
         altitude[sel] += gain
@@ -298,7 +299,7 @@ def fly_stack(empty_weight_oz, stages, cda_in2, sigma=1.0) -> StackFlight:
     n, _m, wp, _t, _tb, _af = rows[-1]
     beta_c = beta(weight - n * wp)
     ok = why == FLIES
-    sel = np.flatnonzero(ok)
+    sel = _selection(ok)
     s_c, t_c = coast(beta_c[sel], velocity[sel])  # (B1), (B2)
 
     def out(values_ok):
@@ -321,6 +322,11 @@ def fly_stack(empty_weight_oz, stages, cda_in2, sigma=1.0) -> StackFlight:
         apogee_ft=out(np.asarray(s_b[sel]) + s_c),
         burn_time_s=burn_total.reshape(shape),
     )
+
+
+def _selection(mask):
+    """Index for the elements of ``mask``: a plain slice when all are (no copies then)."""
+    return slice(None) if mask.all() else np.flatnonzero(mask)
 
 
 def _climbs_to_burnout(beta_t, a, t_b, v1):
