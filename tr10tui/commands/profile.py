@@ -1,0 +1,107 @@
+"""``tr10tui profile FILE``: the flight's time history, drawn or as CSV.
+
+``--csv`` writes ``t_s,altitude_ft,velocity_fps,acceleration_g,drag_oz,phase``
+every ``--step`` seconds with a row at each burnout, at apogee and at the
+ejection; without it the four panels are drawn as text (plotext) to fit the
+terminal, or ``--tui`` shows them in a window that resizes with the terminal.
+"""
+
+import shutil
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..studies.profile import DEFAULT_STEP_S, profile_of
+from ..worksheet import load, solve
+
+NAME = "profile"
+HELP = "the flight's altitude, velocity, acceleration and drag against time (--csv for CSV)"
+
+
+def _step(text: str) -> float:
+    """--step as a float; the profile itself checks its range (a Tr10Error, exit 2)."""
+    try:
+        return float(text)
+    except ValueError:
+        raise InputError(f"--step must be a number of seconds, not {text!r}") from None
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("file", help="a worksheet file (.toml)")
+    out = parser.add_mutually_exclusive_group()
+    out.add_argument("--csv", action="store_true",
+                     help="write t_s,altitude_ft,velocity_fps,acceleration_g,drag_oz,phase to stdout")
+    out.add_argument("--tui", action="store_true", help="show the profile in a window (escape quits)")
+    parser.add_argument("--step", default=str(DEFAULT_STEP_S), metavar="S",
+                        help=f"time step in seconds (default {DEFAULT_STEP_S})")
+    parser.add_argument("--drag-free", action="store_true",
+                        help="the drag-free flight (Experiment 1): alone with --csv, dashed beside it otherwise")
+
+
+def _solution(path: Path):
+    ws = load(path)
+    sol = solve(ws, base_dir=path.parent)
+    if not sol.ok:
+        raise InputError(f"{path}: " + "; ".join(f"{p.field}: {p.message}" for p in sol.problems))
+    return sol
+
+
+def run(args) -> int:
+    path = Path(args.file)
+    step = _step(args.step)
+    sol = _solution(path)
+    if args.csv:
+        profile = profile_of(sol, step, drag_free=args.drag_free)
+        sys.stdout.writelines(profile.csv_lines())
+        if profile.landed_before_ejection:
+            print(f"tr10tui profile: {profile.message}", file=sys.stderr)
+        return 0
+    profile = profile_of(sol, step)
+    comparison = profile_of(sol, step, drag_free=True) if args.drag_free else None
+    if args.tui:
+        from ..app.figures import FigureViewer, ProfileScreen
+
+        FigureViewer(lambda: ProfileScreen(sol, drag_free=args.drag_free, step_s=step)).run()
+        return 0
+    sys.stdout.write(draw(sol, profile, comparison))
+    return 0
+
+
+def draw(sol, profile, comparison=None, *, width=None, height=None, color=None) -> str:
+    """The four panels as text for a terminal ``width`` × ``height`` (default: this one)."""
+    from rich.console import Console
+    from textual_plotext.plot import Plot
+
+    from ..app.figures import PROFILE_QUANTITIES, draw_profile_panel, events_text, set_ticks
+
+    size = shutil.get_terminal_size((100, 32))
+    width = width or size.columns
+    height = height or size.lines
+    color = sys.stdout.isatty() if color is None else color
+    console = Console(width=width, force_terminal=color, no_color=not color, highlight=False,
+                      file=sys.stdout, color_system="truecolor" if color else None)
+    with console.capture() as capture:
+        console.print(f"Flight profile: {sol.worksheet.title}", style="bold")
+        console.print(events_text(profile, comparison))
+    header = capture.get()
+    # Two panels a row where they are wide enough, else one; never so flat they cannot be read.
+    two_wide = width >= 72
+    panel_w = width // 2 if two_wide else width
+    per_column = 2 if two_wide else 4
+    panel_h = max(10, (height - header.count("\n") - 1) // per_column)
+    plt = Plot()
+    if two_wide:
+        plt.subplots(2, 2)
+    else:
+        plt.subplots(4, 1)
+    for k, (quantity, _, _) in enumerate(PROFILE_QUANTITIES):
+        sub = plt.subplot(k // 2 + 1, k % 2 + 1) if two_wide else plt.subplot(k + 1, 1)
+        x_range, y_range = draw_profile_panel(sub, profile, quantity, comparison, width=panel_w)
+        set_ticks(sub, y_range, panel_h, panel_w, x_range)
+    plt.plotsize(width, per_column * panel_h)
+    plt.theme("clear" if not color else "textual-default")
+    text = plt.build()
+    if not color:
+        text = plt.uncolorize(text)
+    return text.rstrip("\n") + "\n" + header
+
