@@ -1,0 +1,73 @@
+"""``tr10tui figure KEY [FILE]``: one of the report's figures, regenerated, as text.
+
+With a worksheet FILE the chart carries its operating point and reading;
+``--tui`` shows it in a window instead (n/p step through the figures).
+"""
+
+import shutil
+import sys
+from pathlib import Path
+
+from ..errors import InputError
+from ..studies import charts
+from ..worksheet import load, solve
+
+NAME = "figure"
+HELP = "draw one of TR-10's figures (1, 2, 2A-10B, 11A, 11B), with a worksheet's reading"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("key", help="the figure: 1 (or 9), 2, 2A ... 10B, 11A, 11B")
+    parser.add_argument("file", nargs="?", help="a worksheet whose operating point to mark")
+    parser.add_argument("--against", choices=("beta", "weight"), default="beta",
+                        help="x axis of figures 2A-10B: β_t (the report's, default) or W_I")
+    parser.add_argument("--tui", action="store_true", help="show it in a window (escape quits)")
+
+
+def run(args) -> int:
+    try:
+        key = charts.normalise_key(args.key)
+    except ValueError as err:
+        raise InputError(str(err)) from None
+    sol = None
+    if args.file:
+        path = Path(args.file)
+        sol = solve(load(path), base_dir=path.parent)
+    if args.tui:
+        from ..app.figures import FigureScreen, FigureViewer
+
+        FigureViewer(lambda: FigureScreen(sol, key, against=args.against)).run()
+        return 0
+    chart = (charts.chart(key, against=args.against) if sol is None
+             else charts.chart_for_solution(key, sol, against=args.against))
+    sys.stdout.write(draw(chart))
+    return 0
+
+
+def draw(chart, *, width=None, height=None, color=None) -> str:
+    """The chart, its legend and its reading as text for a ``width`` × ``height`` terminal."""
+    from rich.console import Console
+    from textual_plotext.plot import Plot
+
+    from ..app.figures import draw_chart, legend_text, reading_text, set_ticks
+
+    size = shutil.get_terminal_size((100, 32))
+    width = width or size.columns
+    height = height or size.lines
+    color = sys.stdout.isatty() if color is None else color
+    console = Console(width=width, force_terminal=color, no_color=not color, highlight=False,
+                      color_system="truecolor" if color else None)
+    with console.capture() as capture:
+        console.print(legend_text(chart))
+        console.print(reading_text(chart))
+    footer = capture.get()
+    rows = max(12, height - footer.count("\n") - 1)
+    plt = Plot()
+    draw_chart(plt, chart)
+    set_ticks(plt, chart.y_range, rows, width, chart.x_range)
+    plt.plotsize(width, rows)
+    plt.theme("textual-default" if color else "clear")
+    text = plt.build()
+    if not color:
+        text = plt.uncolorize(text)
+    return text.rstrip("\n") + "\n" + footer
