@@ -12,71 +12,104 @@ With z = x² (signed: z < 0 stands for x = i·y),
 * ``log1p_ratio(u)`` = ln(1+u)/u,  → 1 as u → 0
 * ``atan_ratio(w)``  = atan(w)/w,  → 1 as w → 0
 
-None of them emits a numpy warning for inputs in their domain.
+Each is evaluated from a form that has no cancellation for any argument, so no
+Taylor series is needed: tanh, tan, atan and log1p are accurate to a few ulp
+however small their argument, and ln cosh x = ln(1 + 2·sinh²(x/2)),
+ln cos y = ln(1 − 2·sin²(y/2)) carry no subtraction.  The argument is raised
+to at least 2^-1000 ≈ 1e-301 (x, y to 2^-500) before dividing; there every
+ratio is 1.0 exactly, which is what makes β = ∞ give the drag-free answers bit
+for bit.
+Past x = 700, where sinh² would overflow, ln cosh x = ln cosh 700 + (x − 700)
+(the two differ by e^(−1400)).
+
+The kernels work in place on their own temporaries: the closed forms run over
+millions of rockets in the studies, and allocating a fresh array per step cost
+more than the transcendental functions.  None of them emits a numpy warning
+for inputs in their domain.
 """
 
 import numpy as np
 
-_LN2 = float(np.log(2.0))
-# Below these |z| (resp. u, w) the Taylor series is used: its truncation error
-# there is < 1e-18 while the direct form would lose digits to cancellation.
-_Z_SERIES = 1e-6
-_U_SERIES = 1e-8
-_W_SERIES = 1e-5
+# Floor of z, u and w: the ratios are exactly 1 below it.  A power of two, so
+# that √_TINY is exact and x² = _TINY holds to the bit (phi(0) = 1 exactly).
+_TINY = 2.0**-1000
+_HALF_X_MAX = 350.0  # sinh(350)² ≈ 1e303 is still finite
 
 
 def _psi_phi_nonneg(z):
-    """psi and phi for z >= 0 without fancy indexing (the hot path)."""
-    small = z < _Z_SERIES
-    x = np.sqrt(np.where(small, 1.0, z))
-    e = np.exp(-2.0 * x)  # in (0, 1): never overflows
-    tanh_x = (1.0 - e) / (1.0 + e)
-    lncosh = x - _LN2 + np.log1p(e)  # ln cosh x, exact for large x
-    psi = np.where(small, 1.0 - z / 3.0 + (2.0 / 15.0) * z * z, tanh_x / x)
-    phi = np.where(small, 1.0 - z / 6.0 + z * z / 45.0, 2.0 * lncosh / (x * x))
+    """psi and phi for a 1-d array z >= 0."""
+    zc = np.maximum(z, _TINY)
+    x = np.sqrt(zc)
+    psi = np.tanh(x)
+    psi /= x  # tanh(x)/x
+    phi = x
+    phi *= 0.5
+    excess = None
+    if phi.max() > _HALF_X_MAX:  # x > 700: cosh would overflow
+        excess = np.maximum(phi - _HALF_X_MAX, 0.0)
+        np.minimum(phi, _HALF_X_MAX, out=phi)
+    np.sinh(phi, out=phi)
+    phi *= phi
+    phi *= 2.0
+    np.log1p(phi, out=phi)  # ln cosh x = ln(1 + 2·sinh²(x/2))
+    if excess is not None:
+        excess *= 2.0
+        phi += excess  # ln cosh x = ln cosh 700 + (x − 700) past 700
+    zc *= 0.5
+    phi /= zc  # 2·ln cosh(x)/x²
     return psi, phi
 
 
 def _psi_phi_neg(z):
-    """psi and phi for z < 0 (y = √−z must stay below π/2)."""
-    y2 = -z
-    small = y2 < _Z_SERIES
-    y = np.sqrt(np.where(small, 1.0, y2))
-    sin_half = np.sin(0.5 * y)
-    ln_cos = np.log1p(-2.0 * sin_half * sin_half)  # ln cos y without cancellation
-    psi = np.where(small, 1.0 - z / 3.0 + (2.0 / 15.0) * z * z, np.tan(y) / y)
-    phi = np.where(small, 1.0 - z / 6.0 + z * z / 45.0, -2.0 * ln_cos / (y * y))
+    """psi and phi for a 1-d array z <= 0 (y = √−z must stay below π/2)."""
+    yc = np.negative(z)
+    np.maximum(yc, _TINY, out=yc)
+    y = np.sqrt(yc)
+    psi = np.tan(y)
+    psi /= y  # tan(y)/y
+    phi = y
+    phi *= 0.5
+    np.sin(phi, out=phi)
+    phi *= phi
+    phi *= -2.0
+    np.log1p(phi, out=phi)  # ln cos y = ln(1 − 2·sin²(y/2))
+    yc *= -0.5
+    phi /= yc  # −2·ln cos(y)/y²
     return psi, phi
 
 
 def psi_phi(z):
     """Return (psi(z), phi(z)) for a float or array z; see the module docstring."""
     z = np.asarray(z, dtype=float)
-    if z.ndim == 0:
-        psi, phi = (_psi_phi_nonneg if z >= 0 else _psi_phi_neg)(z)
-        return psi[()], phi[()]
-    neg = z < 0
-    if not neg.any():
-        return _psi_phi_nonneg(z)
-    psi = np.empty_like(z)
-    phi = np.empty_like(z)
-    pos = ~neg
-    psi[pos], phi[pos] = _psi_phi_nonneg(z[pos])
-    psi[neg], phi[neg] = _psi_phi_neg(z[neg])
-    return psi, phi
+    shape = z.shape
+    flat = z.reshape(-1)
+    if flat.size == 0:
+        return np.empty(shape), np.empty(shape)
+    if flat.min() >= 0.0:
+        psi, phi = _psi_phi_nonneg(flat)
+    elif flat.max() <= 0.0:
+        psi, phi = _psi_phi_neg(flat)
+    else:
+        neg = flat < 0.0
+        pos = ~neg
+        psi = np.empty_like(flat)
+        phi = np.empty_like(flat)
+        psi[pos], phi[pos] = _psi_phi_nonneg(flat[pos])
+        psi[neg], phi[neg] = _psi_phi_neg(flat[neg])
+    return psi.reshape(shape), phi.reshape(shape)
 
 
 def log1p_ratio(u):
     """ln(1+u)/u for u >= 0, equal to 1 at u = 0."""
-    u = np.asarray(u, dtype=float)
-    small = u < _U_SERIES
-    safe = np.where(small, 1.0, u)
-    return np.where(small, 1.0 - 0.5 * u, np.log1p(safe) / safe)
+    u = np.maximum(np.asarray(u, dtype=float), _TINY)
+    ratio = np.log1p(u)
+    ratio /= u
+    return ratio
 
 
 def atan_ratio(w):
     """atan(w)/w for w >= 0, equal to 1 at w = 0."""
-    w = np.asarray(w, dtype=float)
-    small = w < _W_SERIES
-    safe = np.where(small, 1.0, w)
-    return np.where(small, 1.0 - w * w / 3.0, np.arctan(safe) / safe)
+    w = np.maximum(np.asarray(w, dtype=float), _TINY)
+    ratio = np.arctan(w)
+    ratio /= w
+    return ratio

@@ -25,17 +25,22 @@ _G = G_FTPS2
 
 
 def _check_beta(beta, name):
-    if not np.all(beta > 0):  # also rejects NaN
+    # min/max reductions rather than np.all(mask): no temporary array; NaN fails them.
+    if beta.size and not beta.min() > 0:
         raise ValueError(f"{name} must be a positive number of oz/in² (np.inf for no drag)")
 
 
+def _finite_nonneg(x):
+    return not x.size or bool(x.min() >= 0 and x.max() < np.inf)
+
+
 def _check_time(t, name):
-    if not np.all((t >= 0) & np.isfinite(t)):
+    if not _finite_nonneg(t):
         raise ValueError(f"{name} must be a finite time of zero seconds or more")
 
 
 def _check_velocity(v, name):
-    if not np.all((v >= 0) & np.isfinite(v)):
+    if not _finite_nonneg(v):
         raise ValueError(f"{name} must be a finite upward velocity of zero ft/s or more")
 
 
@@ -72,16 +77,25 @@ def burnout(beta_t, a, burn_s):
     """
     beta_t, a, t = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (beta_t, a, burn_s)))
     _check_beta(beta_t, "thrusting beta")
-    if not np.all((a > 0) & np.isfinite(a)):
+    if a.size and not (a.min() > 0 and a.max() < np.inf):
         raise ValueError(
             "the rocket does not lift off: thrust must exceed weight (drag-free acceleration a > 0)"
         )
     _check_time(t, "burn time")
-    beta0 = C_BETA * beta_t
-    z = a * (_G * t) ** 2 / beta0  # x² = g²·t²·a/β0
+    # In place where it can be: over a million rockets the temporaries cost
+    # more than the arithmetic.
+    v_free = _G * t
+    z = v_free * (1.0 / C_BETA)
+    v_free *= a  # drag-free velocity a·g·t [ft/s]
+    z *= v_free
+    z /= beta_t  # x² = a·g²·t²/β0
     psi, phi = psi_phi(z)
-    altitude = 0.5 * a * _G * t * t * phi  # (A1) = (β0/g)·ln cosh x
-    velocity = a * _G * t * psi  # (A2) = √(a·β0)·tanh x
+    velocity = psi
+    velocity *= v_free  # (A2) = √(a·β0)·tanh x = a·g·t·ψ
+    altitude = phi
+    altitude *= v_free
+    altitude *= t
+    altitude *= 0.5  # (A1) = (β0/g)·ln cosh x = ½·a·g·t²·φ
     return altitude[()], velocity[()]
 
 
@@ -108,10 +122,15 @@ def coast(beta_c, burnout_velocity_fps):
     beta_c, v = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (beta_c, burnout_velocity_fps)))
     _check_beta(beta_c, "coasting beta")
     _check_velocity(v, "burnout velocity")
-    beta0 = C_BETA * beta_c
-    u = v * v / beta0
-    altitude = v * v / (2.0 * _G) * log1p_ratio(u)  # (B1)
-    time = v / _G * atan_ratio(np.sqrt(u))  # (B2)
+    v2 = v * v
+    u = v2 / beta_c
+    u *= 1.0 / C_BETA  # V_B²/β0c
+    altitude = log1p_ratio(u)
+    altitude *= v2
+    altitude *= 0.5 / _G  # (B1) = (β0c/2g)·ln(1 + u) = (V_B²/2g)·ln(1 + u)/u
+    time = atan_ratio(np.sqrt(u))
+    time *= v
+    time *= 1.0 / _G  # (B2) = (√β0c/g)·atan(√u) = (V_B/g)·atan(√u)/√u
     return altitude[()], time[()]
 
 
