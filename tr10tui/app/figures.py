@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from rich.text import Text
 from textual.app import App, ComposeResult
 from textual.binding import Binding
@@ -192,6 +193,20 @@ def _dashed(plt, x, y, color, dashes=24) -> None:
             plt.plot(list(x[seg]), list(y[seg]), marker=MARKER, color=color)
 
 
+#: Most points of a profile drawn in one panel (a terminal shows a few hundred columns).
+MAX_DRAWN_POINTS = 1500
+
+
+def _thin(profile, t, y):
+    """At most :data:`MAX_DRAWN_POINTS` rows, evenly spread, keeping every event's row."""
+    n = len(t)
+    if n <= MAX_DRAWN_POINTS:
+        return t, y
+    keep = np.linspace(0, n - 1, MAX_DRAWN_POINTS).astype(int)
+    keep = np.unique(np.concatenate([keep, [e.index for e in profile.events]]))
+    return t[keep], y[keep]
+
+
 def draw_profile_panel(plt, profile, quantity, comparison=None, *, title=True, width=None):
     """One panel of the flight profile: ``quantity`` (an attribute of a Profile) against time.
 
@@ -215,10 +230,11 @@ def draw_profile_panel(plt, profile, quantity, comparison=None, *, title=True, w
     plt.clear_data()
     if title:
         plt.title(f"{name} [{unit}] against t [s]")
+    t, y = _thin(profile, t, y)
     if lo < 0 < hi:
         plt.horizontal_line(0.0, color=GUIDE_COLOR)
     if comparison is not None:
-        _dashed(plt, comparison.t_s, getattr(comparison, quantity), GUIDE_COLOR)
+        _dashed(plt, *_thin(comparison, comparison.t_s, getattr(comparison, quantity)), GUIDE_COLOR)
     plt.plot(list(t), list(y), marker=MARKER, color=PALETTE[0])
     inner = None if width is None else max(1, width - 9)  # less the y ticks and the frame
     free_from = -math.inf
@@ -537,6 +553,8 @@ class ProfileScreen(ModalScreen[None]):
 
 class FigureViewer(App[None]):
     """A tiny app showing one screen (``tr10tui profile FILE --tui``, ``tr10tui figure --tui``, tests)."""
+
+    TITLE = "tr10tui"
 
     def __init__(self, make_screen, **kwargs) -> None:
         super().__init__(**kwargs)
