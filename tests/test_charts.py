@@ -264,3 +264,11 @@ def test_core_modules_import_no_textual():
     code = ("import sys, tr10tui.studies.charts, tr10tui.studies.profile; "
             "sys.exit(int('textual' in sys.modules or 'rich' in sys.modules))")
     assert subprocess.run([sys.executable, "-c", code], cwd=ROOT).returncode == 0
+
+
+def test_figure_2_typed_cda_marks_the_implied_cd():
+    """denver.toml types C_DA = 0.1955 in² on a BT-20: C_D = 0.1955/(π·0.736²/4) = 0.46."""
+    chart = charts.chart_for_solution("2", _solve("denver"))
+    assert_allclose(chart.reading.x, 0.1955 / (math.pi * 0.736**2 / 4.0), rtol=1e-12)
+    assert_allclose(chart.reading.y, 0.1955, rtol=1e-12)
+    assert "C_D = 0.46 (implied)" in chart.reading.text

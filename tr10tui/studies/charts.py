@@ -383,13 +383,22 @@ def drag_form_chart(*, point=None, report_value=None):
     Parameters
     ----------
     point : (cd, diameter_in, tube_name) or None
-        The worksheet's C_D, body diameter [in] and tube name (or None).
+        The worksheet's C_D (None when it typed C_DA instead), body diameter [in]
+        and tube name (or None).
     report_value : float, optional
-        The C_DA the report read (or the worksheet typed) [in²].
+        The C_DA the report read (or the worksheet typed) [in²]; without a C_D
+        it is marked at the C_D it implies on the tube's line.
     """
     cd_pt, d_pt, tube_name = (None, None, None) if point is None else point
-    if cd_pt is not None and not (math.isfinite(cd_pt) and cd_pt > 0 and d_pt and d_pt > 0):
+    if not (d_pt and math.isfinite(d_pt) and d_pt > 0):
+        cd_pt = d_pt = None
+    if cd_pt is not None and not (math.isfinite(cd_pt) and cd_pt > 0):
         cd_pt = None
+    implied = False
+    if cd_pt is None and d_pt is not None and report_value is not None and report_value > 0:
+        # A typed C_DA on a known tube: mark it at the C_D it implies.
+        cd_pt = report_value / (math.pi * d_pt * d_pt / 4.0)
+        implied = True
     x_max = max(CD_AXIS_MAX, 1.1 * cd_pt) if cd_pt is not None else CD_AXIS_MAX
     cd = np.linspace(0.0, x_max, _SAMPLES)
     curves = []
@@ -405,9 +414,14 @@ def drag_form_chart(*, point=None, report_value=None):
         cda = cd_pt * math.pi * d_pt * d_pt / 4.0  # C_DA = C_D·πd²/4
         where = f"{tube_name} ({_short(d_pt)} in)" if tube_name else f"d = {_short(d_pt)} in"
         extra = ()
-        if report_value is not None and abs(report_value - cda) > 5e-4:
-            extra = (f"the worksheet uses C_DA = {_short(report_value)} in² (typed, as the report read it)",)
-        reading = Reading(cd_pt, cda, f"{where}, C_D = {_short(cd_pt)}  →  C_DA = {_num(cda, 3)} in²", extra)
+        if implied:
+            text = f"{where}, C_DA = {_short(cda)} in² typed  →  C_D = {_num(cd_pt, 2)} (implied)"
+        else:
+            text = f"{where}, C_D = {_short(cd_pt)}  →  C_DA = {_num(cda, 3)} in²"
+            if report_value is not None and abs(report_value - cda) > 5e-4:
+                extra = (f"the worksheet uses C_DA = {_short(report_value)} in² "
+                         "(typed, as the report read it)",)
+        reading = Reading(cd_pt, cda, text, extra)
     elif report_value is not None:
         reading = Reading(math.nan, float(report_value),
                           f"C_DA = {_short(report_value)} in² (typed; no C_D and diameter to read it from)")
@@ -592,10 +606,10 @@ def _drag_point(solution):
     ws = _get(solution, "worksheet")
     cd = _get(ws, "cd")
     d, name = _diameter(ws)
-    if cd is None or d is None:
+    if d is None:
         return None
     try:
-        return float(cd), float(d), name
+        return (None if cd is None else float(cd)), float(d), name
     except (TypeError, ValueError):
         return None
 
