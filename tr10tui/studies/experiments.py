@@ -53,6 +53,7 @@ __all__ = [
     "flights_from_table",
     "flights_to_table",
     "measure_cd",
+    "require_single_stage",
     "staging_study",
     "temperature_study",
 ]
@@ -213,7 +214,8 @@ class CdMeasurement:
         }
 
 
-def _single_stage(rocket: StudyRocket, what: str) -> StageSpec:
+def require_single_stage(rocket: StudyRocket, what: str) -> StageSpec:
+    """The rocket's one stage; InputError naming ``what`` for a multi-stage rocket."""
     if len(rocket.stages) != 1:
         raise InputError(f"{what} works on a single-stage rocket (one stage, clustered or not); "
                          f"this worksheet has {len(rocket.stages)} stages", "stage")
@@ -261,7 +263,7 @@ def measure_cd(rocket: StudyRocket, flights) -> CdMeasurement:
         For no flights, a multi-stage rocket, or no body diameter.
     """
     what = "Experiment 2 (drag coefficient from flights)"
-    _single_stage(rocket, what)
+    require_single_stage(rocket, what)
     area = _need_area(rocket, what)
     flights = list(flights)
     if not flights:
@@ -544,7 +546,7 @@ def cluster_study(rocket: StudyRocket, payloads_oz=None, count: int | None = Non
     has the same shape (C_DA) and the same empty weight and payload, with one
     motor of the same type.  Payload is weight added to the empty weight [oz].
     """
-    st = _single_stage(rocket, "The cluster study")
+    st = require_single_stage(rocket, "The cluster study")
     if count is None:
         count = st.count if st.count > 1 else 2
     if not (isinstance(count, int) and 2 <= count <= 12):
@@ -683,6 +685,7 @@ def staging_study(ws, base_dir=None, *, lower: str | None = None, top: str | Non
                      "burnout_altitude_ft": float(r["burnout_altitude_ft"]),
                      "burnout_velocity_fps": float(r["burnout_velocity_fps"]),
                      "recommended_motor": r["recommended_motor"], "verdict": sol.verdict.kind,
+                     "verdict_headline": sol.verdict.headline,
                      "verdict_text": sol.verdict.message}
 
     sol3, three = flown(three_layout, "three-stage")
@@ -696,8 +699,9 @@ def staging_study(ws, base_dir=None, *, lower: str | None = None, top: str | Non
     else:
         higher = "three-stage" if diff > 0 else "two-stage"
         hi, lo = (three, two) if diff > 0 else (two, three)
+        gap = f"{abs(diff):.1f}" if abs(diff) < 10 else f"{abs(diff):.0f}"
         answer = (f"The {higher} rocket goes higher: {hi['apogee_ft']:.0f} ft against "
-                  f"{lo['apogee_ft']:.0f} ft ({abs(diff):.0f} ft, "
+                  f"{lo['apogee_ft']:.0f} ft ({gap} ft, "
                   f"{100 * abs(diff) / lo['apogee_ft']:.1f}% more), with the same "
                   f"{lift_off:.2f} oz lift-off weight and {impulse:.2f} N·s total impulse.")
     return StagingStudy(three_layout, two_layout, lift_off, impulse, three, two, higher, answer,
