@@ -81,7 +81,7 @@ def test_drag_free_lists_measured_flights(tmp_path, capsys):
 def test_report_denver_and_pikes_peak_cases(capsys):
     # physics.md: the report's 1-oz A8-4 rocket reaching 700 ft at standard conditions
     # gives 772 ft at Denver (report 780) and 848 ft on Pike's Peak (report 855).
-    data = run_json(capsys, "temperature-study", WORKSHEETS / "denver.toml")
+    data = run_json(capsys, "temperature", WORKSHEETS / "denver.toml")
     cases = {c["name"].split(" ")[0]: c for c in data["cases"]}
     assert cases["Standard"]["apogee_ft"] == pytest.approx(700, abs=0.5)
     assert cases["Denver"]["apogee_ft"] == pytest.approx(772, abs=0.5)
@@ -115,7 +115,7 @@ def test_measured_flights_are_marked_at_their_temperature(tmp_path):
 
 @pytest.mark.parametrize("args", [["--from", "-100"], ["--to", "200"], ["--step", "0"]])
 def test_temperature_range_refused(capsys, args):
-    assert main(["temperature-study", str(WORKSHEETS / "denver.toml"), *args]) == 2
+    assert main(["temperature", str(WORKSHEETS / "denver.toml"), *args]) == 2
     assert "Traceback" not in capsys.readouterr().err
 
 

@@ -1,11 +1,11 @@
-"""``tr10tui temperature-study FILE``: Experiment 4, apogee against launch temperature."""
+"""``tr10tui temperature FILE``: Experiment 4, apogee against launch temperature."""
 
 import numpy as np
 
 from ..studies.experiments import flights_from_table, temperature_study
 from ._study_common import add_file, add_json, fmt, load_rocket, number, print_json
 
-NAME = "temperature-study"
+NAME = "temperature"
 HELP = "Experiment 4: apogee against launch temperature at the site; Denver and Pike's Peak"
 
 
