@@ -90,6 +90,8 @@ def draw(sol, profile, comparison=None, *, width=None, height=None, color=None) 
     per_column = 2 if two_wide else 4
     panel_h = max(10, (height - header.count("\n") - 1) // per_column)
     plt = Plot()
+    # plotext caps a figure at the terminal's height; printed text may run longer.
+    plt._limit_size(True, False)
     if two_wide:
         plt.subplots(2, 2)
     else:
