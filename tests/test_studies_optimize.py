@@ -259,3 +259,14 @@ def test_rank_text_marks_the_worksheet_motor(tmp_path, capsys):
 
 def test_c_constant_is_the_reports():
     assert C == pytest.approx(7569.386, rel=1e-7)
+
+
+def test_rank_without_a_body_diameter_says_so():
+    from tr10tui.studies.optimize import rank_motors
+    from tr10tui.studies.rocket import study_rocket
+    from tr10tui.worksheet import Stage, Worksheet
+
+    rocket = study_rocket(Worksheet(empty_weight_oz=0.43, cda_in2=0.3, cd=None, stages=[Stage("A8-3")]))
+    ranking = rank_motors(rocket)
+    assert "D12" in {m.code for m in ranking.ranked}  # nothing to compare its 24 mm with
+    assert any("not checked" in n for n in ranking.notes)

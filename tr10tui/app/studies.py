@@ -881,6 +881,8 @@ class RankMotorsScreen(StudyScreen):
             notes.append(f"⚠ {w}\n", style="yellow")
         for code, why in r.excluded:
             notes.append(f"{code}: does not fit — {why}\n", style="dim")
+        for note in r.notes:
+            notes.append(f"{note}\n", style="dim")
         if r.current:
             notes.append("★ the worksheet's motor", style="dim")
         self.query_one("#ranking-notes", Static).update(notes)

@@ -61,6 +61,8 @@ def run(args) -> int:
         print(f"    {code:<10}does not fit: {why}")
     for w in result.warnings:
         print(f"  warning: {w}")
+    for note in result.notes:
+        print(f"  note: {note}")
     if result.current:
         print("  * the worksheet's motor")
     return 0

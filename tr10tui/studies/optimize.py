@@ -254,6 +254,7 @@ class MotorRanking:
     ranked: list[MotorRank]  #: highest apogee first
     excluded: list[tuple[str, str]] = field(default_factory=list)  #: (code, why)
     current: str | None = None  #: the worksheet's motor code
+    notes: list[str] = field(default_factory=list)  #: about the ranking as a whole
 
     @property
     def warnings(self) -> list[str]:
@@ -265,7 +266,7 @@ class MotorRanking:
         return {"rod_ft": self.rod_ft, "min_speed_fps": self.min_speed_fps, "count": self.count,
                 "current": self.current, "motors": [m.to_json() for m in self.ranked],
                 "excluded": [{"motor": c, "reason": r} for c, r in self.excluded],
-                "warnings": self.warnings}
+                "warnings": self.warnings, "notes": list(self.notes)}
 
 
 def _positive(value, name, unit, allow_zero=False):
@@ -393,4 +394,8 @@ def rank_motors(rocket: StudyRocket, *, count: int | None = None, rod_ft: float 
                 available=m.available(), notes=tuple(notes)))
     ranked.sort(key=lambda r: -r.apogee_ft)
     current = rocket.stages[0].code if rocket.stages else None
-    return MotorRanking(rod_ft, min_speed_fps, count, ranked, excluded, current)
+    notes = []
+    if body_in is None and mount_mm is None:
+        notes.append("the worksheet gives no body diameter (a typed C_DA): motor diameters "
+                     "were not checked")
+    return MotorRanking(rod_ft, min_speed_fps, count, ranked, excluded, current, notes)
