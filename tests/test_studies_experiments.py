@@ -247,3 +247,9 @@ def _numbers(data):
             yield from _numbers(v)
     elif isinstance(data, float):
         yield data
+
+
+def test_staging_does_not_need_the_worksheets_own_motor(capsys):
+    bad = ROOT / "tests" / "data" / "worksheets" / "cannot-lift-off.toml"
+    data = run_json(capsys, "staging-study", bad, "--lower", "D12-0", "--top", "D12-7")
+    assert data["higher"] in ("three-stage", "two-stage", "equal")

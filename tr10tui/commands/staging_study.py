@@ -26,7 +26,7 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    path, ws, _rocket = load_rocket(args.file)
+    path, ws, _rocket = load_rocket(args.file, need_motor=False)  # its own motor is not used
     saved = settings(ws, "experiments", "staging")
     airframe = setting(args, "airframe_oz", saved, "airframe_oz", None)
     result = staging_study(ws, path.parent, lower=setting(args, "lower", saved, "lower", None),
