@@ -25,7 +25,7 @@ from tr10tui.studies.rocket import study_rocket
 from tr10tui.worksheet import load
 
 WORKSHEETS = Path(__file__).resolve().parents[2] / "worksheets"
-SIZE = (140, 45)
+SIZE = (120, 34)
 
 
 class Host(App):
@@ -320,3 +320,21 @@ async def test_menu_cancel():
         await pilot.press("escape")
         await settle(pilot)
     assert app.result is None
+
+
+async def test_screens_open_over_the_main_workbook():
+    from tr10tui.app import make_app
+
+    app = make_app(WORKSHEETS / "sample-problem.toml")
+    changed = []
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        for key, cls in (("measure-cd", MeasureCdScreen), ("rank-motors", RankMotorsScreen)):
+            open_study(app, app.worksheet, app.base_dir, key=key, on_change=lambda: changed.append(1))
+            await settle(pilot)
+            assert isinstance(app.screen, cls) and problem_text(app.screen) == "", key
+            if key == "measure-cd":
+                await submit(pilot, app.screen, "flight-apogee", "500")
+            await pilot.press("escape")
+            await settle(pilot)
+    assert changed == [1] and app.worksheet.extra["flights"] == [{"apogee_ft": 500.0}]
