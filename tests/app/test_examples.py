@@ -1,0 +1,35 @@
+"""The bundled examples: found at run time, shipped as package data identical to worksheets/."""
+
+from pathlib import Path
+
+from tr10tui import examples
+from tr10tui.worksheet import load
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_the_package_copies_are_identical_to_worksheets():
+    source = {p.name: p.read_bytes() for p in (REPO / "worksheets").glob("*.toml")}
+    shipped = {p.name: p.read_bytes() for p in examples.package_folder().glob("*.toml")}
+    assert source, "no worksheets/ in the source tree"
+    assert sorted(shipped) == sorted(source), "copy worksheets/*.toml to tr10tui/examples/"
+    for name, data in source.items():
+        assert shipped[name] == data, f"tr10tui/examples/{name} differs from worksheets/{name}"
+
+
+def test_examples_are_found_in_a_source_tree_and_all_load():
+    assert examples.source_folder() == REPO / "worksheets"
+    assert examples.folder() == REPO / "worksheets"
+    found = examples.examples()
+    assert found[0].name == "sample-problem.toml" and found[0].title == "Sample problem"
+    assert examples.sample_path() == REPO / "worksheets" / "sample-problem.toml"
+    for example in found:
+        assert load(example.path).title == example.title
+
+
+def test_without_a_source_tree_the_package_copies_are_used(monkeypatch):
+    monkeypatch.setattr(examples, "source_folder", lambda: None)
+    assert examples.folder() == examples.package_folder()
+    names = [e.name for e in examples.examples()]
+    assert names[0] == "sample-problem.toml" and "astron-alpha.toml" in names
+    assert examples.sample_path().parent == examples.package_folder()

@@ -1,0 +1,254 @@
+"""Display units: the report's (oz, in, ft, ft/s, °F) or metric (g, mm, m, m/s, °C).
+
+Worksheets, files and :func:`~tr10tui.worksheet.solve.solve` always work in the
+report's units; this module converts numbers and the work area's text for
+display, and converts what a person types in metric back to the report's units.
+No textual and no rich here.
+
+Metric choices: weights (the report's ounces are ounce-force) are shown in
+grams(-force), diameters in millimetres, the drag form factor C_DA in cm², the
+ballistic coefficient β in g/cm², altitudes in metres, velocities in m/s and
+temperatures in °C.  Seconds, g's and C_D are the same in both.
+"""
+
+import math
+import re
+from dataclasses import dataclass
+
+from . import format as fmt
+
+REPORT = "report"
+METRIC = "metric"
+SYSTEMS = (REPORT, METRIC)
+
+#: Grams per ounce (avoirdupois), exact.
+G_PER_OZ = 28.349523125
+#: Millimetres per inch, exact.
+MM_PER_IN = 25.4
+#: Square centimetres per square inch, exact.
+CM2_PER_IN2 = 6.4516
+#: Metres per foot, exact.
+M_PER_FT = 0.3048
+
+
+@dataclass(frozen=True)
+class Conversion:
+    """From a report unit to its metric counterpart: metric = factor·report + offset.
+
+    ``shift`` is how many more decimals the metric number needs than the
+    report's to carry the same precision (61 ft → 18.6 m: one more).
+    """
+
+    report: str
+    metric: str
+    factor: float
+    offset: float = 0.0
+    shift: int = 0
+
+    def to_metric(self, value: float) -> float:
+        return value * self.factor + self.offset
+
+    def from_metric(self, value: float) -> float:
+        return (value - self.offset) / self.factor
+
+
+_F_TO_C = Conversion("°F", "°C", 5.0 / 9.0, -32.0 * 5.0 / 9.0, 1)
+
+#: Report unit → conversion.  "oz3" is format.py's three-decimal ounces.
+CONVERSIONS: dict[str, Conversion] = {
+    "oz": Conversion("oz", "g", G_PER_OZ, shift=-1),
+    "oz3": Conversion("oz", "g", G_PER_OZ, shift=-1),
+    "in": Conversion("in", "mm", MM_PER_IN, shift=-1),
+    "in²": Conversion("in²", "cm²", CM2_PER_IN2, shift=0),
+    "oz/in²": Conversion("oz/in²", "g/cm²", G_PER_OZ / CM2_PER_IN2, shift=0),
+    "ft": Conversion("ft", "m", M_PER_FT, shift=1),
+    "ft/s": Conversion("ft/s", "m/s", M_PER_FT, shift=1),
+    "°F": _F_TO_C,
+}
+
+
+def check_system(system: str) -> str:
+    if system not in SYSTEMS:
+        raise ValueError(f"units must be one of {', '.join(SYSTEMS)}, not {system!r}")
+    return system
+
+
+def unit_label(unit: str, system: str) -> str:
+    """The unit as shown in ``system`` ('oz' → 'g' in metric)."""
+    conv = CONVERSIONS.get(unit)
+    if conv is None:
+        return unit
+    return conv.metric if check_system(system) == METRIC else conv.report
+
+
+def to_display(value: float, unit: str, system: str) -> float:
+    """A report-unit value in ``system``'s unit."""
+    conv = CONVERSIONS.get(unit)
+    if conv is None or check_system(system) == REPORT:
+        return value
+    return conv.to_metric(value)
+
+
+def to_report(value: float, unit: str, system: str) -> float:
+    """A value typed in ``system``'s unit, in the report's unit (the inverse of to_display)."""
+    conv = CONVERSIONS.get(unit)
+    if conv is None or check_system(system) == REPORT:
+        return value
+    return conv.from_metric(value)
+
+
+def decimals(unit: str, report_decimals: int, system: str) -> int:
+    """Decimals that carry a report-precision number into ``system``."""
+    conv = CONVERSIONS.get(unit)
+    if conv is None or check_system(system) == REPORT:
+        return report_decimals
+    return max(0, report_decimals + conv.shift)
+
+
+def quantity(value: float, unit: str, report_decimals: int, system: str) -> str:
+    """'1.00 oz' in the report's units, '28.3 g' in metric; '—' for a non-finite value."""
+    shown = to_display(value, unit, system)
+    places = decimals(unit, report_decimals, system)
+    return fmt.quantity(shown, unit_label(unit, system), places)
+
+
+def significant(value: float, digits: int = 4) -> float:
+    """``value`` rounded to ``digits`` significant digits (0 stays 0)."""
+    if value == 0 or not math.isfinite(value):
+        return value
+    return round(value, digits - 1 - int(math.floor(math.log10(abs(value)))))
+
+
+def input_text(value, unit: str, system: str) -> str:
+    """How a stored input shows in an entry field: '0.43' (oz) or '12.19' (g).
+
+    ``None`` shows as ''; text that is not a number is shown exactly as stored.
+    """
+    if value is None:
+        return ""
+    if isinstance(value, str):
+        return value
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return str(value)
+    value = float(value)
+    if math.isnan(value):
+        return "nan"
+    if math.isinf(value):
+        return "inf" if value > 0 else "-inf"
+    if check_system(system) == REPORT or unit not in CONVERSIONS:
+        return fmt.given(value)
+    return fmt.given(significant(to_display(value, unit, system), 4))
+
+
+def parse_input(text: str, unit: str, system: str):
+    """What a typed entry means in report units.
+
+    Returns ``None`` for a blank entry, a float (converted from metric) for a
+    number — including NaN and infinity, which the worksheet checker reports —
+    and otherwise the text itself, so that the checker can say what is wrong
+    and nothing typed is lost.
+    """
+    stripped = text.strip()
+    if not stripped:
+        return None
+    try:
+        number = float(stripped)
+    except ValueError:
+        return text
+    if not math.isfinite(number):
+        return number
+    return to_report(number, unit, system)
+
+
+# ----------------------------------------------------------------- text of the work area
+
+_NUMBER = r"(?<![\w.])(?P<num>[-−]?\d+(?:\.\d+)?)"
+_TEXT_UNITS = {
+    # longest first; the optional trailing "." is the report's abbreviation dot
+    "oz/in²": "oz/in²",
+    "oz./in.²": "oz/in²",
+    "in²": "in²",
+    "in.²": "in²",
+    "ft/s": "ft/s",
+    "ft./sec.": "ft/s",
+    "oz": "oz",
+    "in": "in",
+    "ft": "ft",
+    "°F": "°F",
+}
+_UNIT_RE = "|".join(re.escape(u) for u in sorted(_TEXT_UNITS, key=len, reverse=True))
+_QUANTITY_RE = re.compile(_NUMBER + r"(?P<sp>\s?)(?P<unit>" + _UNIT_RE + r")(?P<dot>\.?)(?![\w/²])")
+
+
+def _decimals_of(number: str) -> int:
+    return len(number.split(".", 1)[1]) if "." in number else 0
+
+
+def _convert_match(match: re.Match) -> str:
+    unit = _TEXT_UNITS[match["unit"]]
+    conv = CONVERSIONS[unit]
+    raw = match["num"].replace("−", "-")
+    value = conv.to_metric(float(raw))
+    places = max(0, _decimals_of(raw) + conv.shift)
+    return f"{fmt.number(value, places)}{match['sp'] or ' '}{conv.metric}"
+
+
+def convert_text(text: str, system: str) -> str:
+    """The work area's text with every 'number unit' in ``system``.
+
+    '0.43 oz. + 0.57 oz.' → '12.2 g + 16.2 g'; unchanged in the report's units.
+    """
+    if check_system(system) == REPORT:
+        return text
+    return _QUANTITY_RE.sub(_convert_match, text)
+
+
+_WORD_UNITS = {
+    "square inches": "in²",
+    "ounces": "oz",
+    "inches": "in",
+    "feet": "ft",
+    "°F": "°F",
+}
+_METRIC_WORDS = {
+    "in²": "square centimetres",
+    "oz": "grams",
+    "in": "millimetres",
+    "ft": "metres",
+    "°F": "°C",
+}
+_WORDS_RE = "|".join(re.escape(w) for w in _WORD_UNITS)
+# "at least -60 °F", "at most 36000 feet"
+_BOUND_RE = re.compile(r"(?P<lead>at (?:least|most) )(?P<num>[-−]?\d+(?:\.\d+)?) (?P<word>" + _WORDS_RE + ")")
+# "... more than zero ounces, not -5" (the number given, in the unit named before it)
+_GIVEN_RE = re.compile(r"(?P<word>" + _WORDS_RE + r")(?P<mid>, not )(?P<num>[-−]?\d+(?:\.\d+)?)$")
+_PLAIN_WORD_RE = re.compile(r"(?<![\w-])(?P<word>" + _WORDS_RE + r")(?![\w-])")
+
+
+def _metric_number(raw: str, unit: str) -> str:
+    conv = CONVERSIONS[unit]
+    value = conv.to_metric(float(raw.replace("−", "-")))
+    return fmt.given(significant(value, 4))
+
+
+def convert_message(message: str, system: str) -> str:
+    """A checker's message with its numbers and unit words in ``system``.
+
+    'launch temperature must be at most 130 °F, not 140' →
+    'launch temperature must be at most 54.44 °C, not 60' in metric.
+    """
+    if check_system(system) == REPORT:
+        return message
+
+    def bound(m):
+        unit = _WORD_UNITS[m["word"]]
+        return f"{m['lead']}{_metric_number(m['num'], unit)} {_METRIC_WORDS[unit]}"
+
+    def given(m):
+        unit = _WORD_UNITS[m["word"]]
+        return f"{m['word']}{m['mid']}{_metric_number(m['num'], unit)}"
+
+    out = _GIVEN_RE.sub(given, message)
+    out = _BOUND_RE.sub(bound, out)
+    out = convert_text(out, system)
+    return _PLAIN_WORD_RE.sub(lambda m: _METRIC_WORDS[_WORD_UNITS[m["word"]]], out)
