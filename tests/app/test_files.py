@@ -1,0 +1,243 @@
+"""Files in the workbook: save, save as, open, new, the unsaved-changes prompt, failed saves."""
+
+from apphelp import SIZE, WORKSHEETS, _key, summary, type_into
+
+from tr10tui.app import make_app, run_app
+from tr10tui.app.screens import ChoiceScreen, MessageScreen, OpenScreen, PathScreen
+from tr10tui.errors import WorksheetFileError
+from tr10tui.worksheet import io, load, sample_problem
+
+
+async def _answer_path(pilot, path) -> None:
+    """Type ``path`` into the Save-as dialog and press Enter."""
+    assert isinstance(pilot.app.screen, PathScreen)
+    entry = pilot.app.screen.query_one("#path-input")
+    entry.value = str(path)
+    await pilot.press("enter")
+    await pilot.pause()
+
+
+async def test_save_asks_a_name_the_first_time_then_reopening_gives_the_same_worksheet(tmp_path):
+    app = make_app()
+    target = tmp_path / "my-rocket.toml"
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await type_into(pilot, "title", "My rocket")
+        await type_into(pilot, "empty-weight", "0.52")
+        await pilot.click("#add-stage")
+        await pilot.pause()
+        await type_into(pilot, "stage-1-airframe", "0.3")
+        assert app.title.endswith("*")
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        await _answer_path(pilot, target)
+        assert target.exists()
+        assert app.path == target and not app.modified
+        assert app.title == "my-rocket.toml"
+        saved = app.worksheet.copy()
+        # A second save writes to the same file without asking.
+        await type_into(pilot, "cd", "0.7")
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert not isinstance(app.screen, PathScreen)
+        assert load(target).cd == 0.7
+        saved.cd = 0.7
+    assert load(target) == saved
+    text = target.read_text()
+    assert "[results]" in text and "apogee_ft" in text
+    # Reopening shows the same worksheet.
+    again = make_app(target)
+    async with again.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        assert again.worksheet == saved
+        assert again.query_one("#empty-weight").value == "0.52"
+        assert again.query_one("#stage-1-airframe").value == "0.3"
+        assert again.query_one("#title").value == "My rocket"
+        assert not again.modified
+
+
+async def test_save_as_and_replacing_a_file(tmp_path):
+    first, second = tmp_path / "a.toml", tmp_path / "b.toml"
+    second.write_text("not a worksheet")
+    app = make_app(WORKSHEETS / "astron-alpha.toml")
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        app.path = first  # pretend it was opened from a copy
+        await pilot.press("f2")
+        await pilot.pause()
+        await _answer_path(pilot, second)
+        assert isinstance(app.screen, ChoiceScreen)  # b.toml exists: replace it?
+        await pilot.click("#choice-replace")
+        await pilot.pause()
+        assert app.path == second
+    assert load(second) == load(WORKSHEETS / "astron-alpha.toml")
+
+
+async def test_quitting_with_unsaved_changes_asks_first():
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await pilot.press("ctrl+q")  # nothing changed: no question
+        await pilot.pause()
+    assert app.return_code == 0
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await type_into(pilot, "empty-weight", "0.5")
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        assert isinstance(app.screen, ChoiceScreen)
+        assert "not saved" in str(app.screen.query_one(".dialog-message").render())
+        await pilot.press("escape")  # cancel: keep working
+        await pilot.pause()
+        assert not isinstance(app.screen, ChoiceScreen) and app.is_running
+        assert app.worksheet.empty_weight_oz == 0.5
+        await pilot.press("ctrl+q")
+        await pilot.pause()
+        await pilot.click("#choice-discard")
+        await pilot.pause()
+    assert app.return_code == 0
+
+
+async def test_new_with_unsaved_changes_can_save_first(tmp_path):
+    target = tmp_path / "kept.toml"
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await type_into(pilot, "empty-weight", "0.5")
+        await pilot.press("ctrl+n")
+        await pilot.pause()
+        assert isinstance(app.screen, ChoiceScreen)
+        await pilot.click("#choice-save")
+        await pilot.pause()
+        await _answer_path(pilot, target)
+        assert load(target).empty_weight_oz == 0.5
+        # Then the new worksheet: the sample problem again.
+        assert app.worksheet.empty_weight_oz == 0.43 and app.path is None
+        assert app.query_one("#empty-weight").value == "0.43"
+        assert "Apogee 550 ft" in summary(app)
+
+
+async def test_open_through_the_file_picker_and_a_file_that_cannot_be_read(tmp_path, monkeypatch):
+    good = tmp_path / "scrambler.toml"
+    good.write_bytes((WORKSHEETS / "scrambler.toml").read_bytes())
+    bad = tmp_path / "broken.toml"
+    bad.write_text('format = "tr10tui-worksheet"\nversion = 1\n[rocket\n')
+    monkeypatch.chdir(tmp_path)
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        assert isinstance(app.screen, OpenScreen)
+        app.screen.query_one("#open-path").value = "scrambler.toml"
+        app.screen.query_one("#open-path").focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.path == good and app.worksheet.stages[0].count == 3
+        assert "Apogee 1077 ft" in summary(app)  # physics.md: 1077.3 ft
+        # A broken file: said in a dialog; the open worksheet stays.
+        await pilot.press("ctrl+o")
+        await pilot.pause()
+        app.screen.query_one("#open-path").value = str(bad)
+        app.screen.query_one("#open-path").focus()
+        await pilot.press("enter")
+        await pilot.pause()
+        assert isinstance(app.screen, MessageScreen)
+        assert "not a valid TOML file" in str(app.screen.query_one(".dialog-message").render())
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.path == good and "Apogee 1077 ft" in summary(app)
+
+
+async def test_a_failed_save_says_so_and_keeps_the_worksheet(tmp_path, monkeypatch):
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await type_into(pilot, "empty-weight", "0.61")
+        # The folder is gone (a removed file's folder, an unplugged stick).
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        await _answer_path(pilot, tmp_path / "gone" / "rocket.toml")
+        assert isinstance(app.screen, MessageScreen)
+        said = str(app.screen.query_one(".dialog-message").render())
+        assert "does not exist" in said and "still open" in said
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.modified and app.path is None
+        assert app.worksheet.empty_weight_oz == 0.61
+        assert app.query_one("#empty-weight").value == "0.61"
+        # A full disk.
+        app.path = tmp_path / "rocket.toml"
+
+        def full(*args, **kwargs):
+            raise WorksheetFileError(f"{app.path}: cannot save: No space left on device")
+
+        monkeypatch.setattr(io, "save", full)
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert isinstance(app.screen, MessageScreen)
+        assert "No space left" in str(app.screen.query_one(".dialog-message").render())
+        await pilot.press("enter")
+        await pilot.pause()
+        assert app.modified and app.title.endswith("*")
+        assert not (tmp_path / "rocket.toml").exists()
+        assert app.worksheet.empty_weight_oz == 0.61
+
+
+async def test_a_field_holding_text_is_not_saved(tmp_path):
+    target = tmp_path / "r.toml"
+    app = make_app(worksheet=sample_problem(), path=target)
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        await type_into(pilot, "empty-weight", "0.4x")
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert isinstance(app.screen, MessageScreen)
+        said = str(app.screen.query_one(".dialog-message").render())
+        assert "not a number" in said and "'0.4x'" in said
+        await pilot.press("enter")
+        await pilot.pause()
+        assert not target.exists() and app.modified
+        assert app.query_one("#empty-weight").value == "0.4x"
+
+
+def test_run_app_reports_a_file_it_cannot_read_on_stderr(tmp_path, capsys):
+    missing = tmp_path / "nope.toml"
+    assert run_app(str(missing)) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("tr10tui: ") and "nope.toml" in err and err.count("\n") == 1
+    bad = tmp_path / "bad.toml"
+    bad.write_text("format = 3\n")
+    assert run_app(str(bad)) == 2
+    assert "Traceback" not in capsys.readouterr().err
+
+
+async def test_the_command_palette_opens_an_example_as_a_new_worksheet():
+    from tr10tui import examples
+
+    app = make_app()
+    async with app.run_test(size=SIZE) as pilot:
+        await pilot.pause()
+        example = next(e for e in examples.examples() if e.name == "two-stage.toml")
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        await pilot.press(*[_key(ch) for ch in example.path.stem])
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await pilot.pause(0.3)
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert app.path is None and app.origin == "two-stage.toml"
+        assert app.worksheet == load(example.path)
+        assert "from two-stage.toml" in app.title
+        assert app.query_one("#step-4-2").display
+        # Saving an example asks for a name: the bundled file is never overwritten.
+        await pilot.press("ctrl+s")
+        await pilot.pause()
+        assert isinstance(app.screen, PathScreen)
+        assert app.screen.query_one("#path-input").value.endswith(".toml")
+        await pilot.press("escape")
+        await pilot.pause()
+        assert not isinstance(app.screen, PathScreen)

@@ -1,0 +1,179 @@
+"""Dialogs: a question with choices, a file name, a file picker, a message, and help."""
+
+from pathlib import Path
+
+from textual import on
+from textual.binding import Binding
+from textual.containers import Horizontal, Vertical, VerticalScroll
+from textual.screen import ModalScreen
+from textual.widgets import Button, DirectoryTree, Input, Label, Markdown, Static
+
+from .help import HELP_MARKDOWN
+
+
+class ChoiceScreen(ModalScreen[str]):
+    """A question with buttons; dismisses with the chosen value ("cancel" on escape)."""
+
+    BINDINGS = [Binding("escape", "choose('cancel')", "Cancel")]
+
+    def __init__(self, title: str, message: str, choices: list[tuple[str, str, str]]):
+        super().__init__(classes="dialog-screen")
+        self.title_text = title
+        self.message = message
+        self.choices = choices  # (label, value, variant)
+
+    def compose(self):
+        with Vertical(classes="dialog"):
+            yield Label(self.title_text, classes="dialog-title")
+            yield Static(self.message, classes="dialog-message")
+            with Horizontal(classes="dialog-buttons"):
+                for label, value, variant in self.choices:
+                    yield Button(label, id=f"choice-{value}", variant=variant, name=value)
+
+    def on_mount(self) -> None:
+        self.query(Button).first().focus()
+
+    @on(Button.Pressed)
+    def _pressed(self, event: Button.Pressed) -> None:
+        self.dismiss(event.button.name)
+
+    def action_choose(self, value: str) -> None:
+        self.dismiss(value)
+
+
+def unsaved_changes(name: str, doing: str) -> ChoiceScreen:
+    return ChoiceScreen(
+        "Unsaved changes",
+        f"{name} has changes that are not saved. Save them before {doing}?",
+        [("Save", "save", "primary"), ("Discard changes", "discard", "error"),
+         ("Cancel", "cancel", "default")],
+    )
+
+
+class MessageScreen(ModalScreen[None]):
+    """A message that needs reading: a failed save, a file that cannot be opened."""
+
+    BINDINGS = [Binding("escape,enter", "close", "Close")]
+
+    def __init__(self, title: str, message: str):
+        super().__init__(classes="dialog-screen")
+        self.title_text = title
+        self.message = message
+
+    def compose(self):
+        with Vertical(classes="dialog -error"):
+            yield Label(self.title_text, classes="dialog-title")
+            yield Static(self.message, classes="dialog-message", markup=False)
+            with Horizontal(classes="dialog-buttons"):
+                yield Button("OK", id="ok", variant="primary")
+
+    def on_mount(self) -> None:
+        self.query_one("#ok", Button).focus()
+
+    @on(Button.Pressed, "#ok")
+    def action_close(self) -> None:
+        self.dismiss(None)
+
+
+class PathScreen(ModalScreen[str | None]):
+    """Ask for a file name (Save as); dismisses with the text typed, or None."""
+
+    BINDINGS = [Binding("escape", "cancel", "Cancel")]
+
+    def __init__(self, title: str, suggestion: str, note: str = ""):
+        super().__init__(classes="dialog-screen")
+        self.title_text = title
+        self.suggestion = suggestion
+        self.note = note
+
+    def compose(self):
+        with Vertical(classes="dialog"):
+            yield Label(self.title_text, classes="dialog-title")
+            if self.note:
+                yield Static(self.note, classes="dialog-message")
+            yield Input(self.suggestion, id="path-input", placeholder="file name, e.g. my-rocket.toml")
+            with Horizontal(classes="dialog-buttons"):
+                yield Button("Save", id="path-ok", variant="primary")
+                yield Button("Cancel", id="path-cancel")
+
+    def on_mount(self) -> None:
+        self.query_one("#path-input", Input).focus()
+
+    @on(Input.Submitted, "#path-input")
+    @on(Button.Pressed, "#path-ok")
+    def _ok(self) -> None:
+        text = self.query_one("#path-input", Input).value.strip()
+        if text:
+            self.dismiss(text)
+
+    @on(Button.Pressed, "#path-cancel")
+    def action_cancel(self) -> None:
+        self.dismiss(None)
+
+
+class WorksheetTree(DirectoryTree):
+    """Folders and worksheet (.toml) files, hidden files left out."""
+
+    def filter_paths(self, paths):
+        return [p for p in paths if not p.name.startswith(".")
+                and (p.is_dir() or p.suffix.lower() == ".toml")]
+
+
+class OpenScreen(ModalScreen[str | None]):
+    """Pick a worksheet file from a folder tree, or type its path."""
+
+    BINDINGS = [Binding("escape", "cancel", "Cancel")]
+
+    def __init__(self, folder: Path):
+        super().__init__(classes="dialog-screen")
+        self.folder = folder
+
+    def compose(self):
+        with Vertical(classes="dialog -wide"):
+            yield Label("Open a worksheet", classes="dialog-title")
+            yield Static(f"Pick a .toml file in {self.folder} (Enter opens it), or type a path below.",
+                         classes="dialog-message", markup=False)
+            yield WorksheetTree(self.folder, id="open-tree")
+            yield Input(placeholder="path/to/worksheet.toml", id="open-path")
+            with Horizontal(classes="dialog-buttons"):
+                yield Button("Open", id="open-ok", variant="primary")
+                yield Button("Cancel", id="open-cancel")
+
+    def on_mount(self) -> None:
+        self.query_one("#open-tree").focus()
+
+    @on(DirectoryTree.FileSelected)
+    def _file(self, event: DirectoryTree.FileSelected) -> None:
+        self.dismiss(str(event.path))
+
+    @on(Input.Submitted, "#open-path")
+    @on(Button.Pressed, "#open-ok")
+    def _typed(self) -> None:
+        text = self.query_one("#open-path", Input).value.strip()
+        if text:
+            path = Path(text).expanduser()
+            self.dismiss(str(path if path.is_absolute() else self.folder / path))
+
+    @on(Button.Pressed, "#open-cancel")
+    def action_cancel(self) -> None:
+        self.dismiss(None)
+
+
+class HelpScreen(ModalScreen[None]):
+    """F1: the report's instructions for using the graphs, in short, and the keys."""
+
+    BINDINGS = [Binding("escape,f1,q", "close", "Close help")]
+
+    def compose(self):
+        with Vertical(classes="dialog -help"):
+            with VerticalScroll(id="help-scroll"):
+                yield Markdown(HELP_MARKDOWN, id="help-text")
+            with Horizontal(classes="dialog-buttons"):
+                yield Button("Close", id="help-close", variant="primary")
+
+    def on_mount(self) -> None:
+        self.query_one("#help-scroll").focus()
+
+    @on(Button.Pressed, "#help-close")
+    def action_close(self) -> None:
+        self.dismiss(None)
