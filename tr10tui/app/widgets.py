@@ -33,10 +33,10 @@ class FieldInput(Input):
 
 
 class Field(Horizontal):
-    """One labelled entry (an Input or a Select), its unit and a hint, or the reason it is wrong.
+    """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
 
-    Three widgets: the label, the control, and a line that shows the unit and the
-    hint, or (marked in colour) the reason the value cannot be used.
+    The label, the control, the unit (entry fields only), and a line that shows
+    the hint, or (marked in colour) the reason the value cannot be used.
     """
 
     DEFAULT_CSS = """
@@ -44,9 +44,10 @@ class Field(Horizontal):
     Field > .field-label { width: 24; padding-right: 1; }
     Field > FieldInput { width: 14; }
     Field > Select { width: 21; margin-right: 1; }
-    Field > .field-info { width: 1fr; padding-left: 1; color: $text-muted; }
+    Field > .field-unit { width: 7; padding-left: 1; }
+    Field > .field-info { width: 1fr; color: $text-muted; }
     Field.-bad > .field-label { color: $text-error; text-style: bold; }
-    Field.-bad > .field-info { color: $text-error; }
+    Field.-bad > .field-info { color: $text-error; text-style: bold; }
     Field.-bad > FieldInput, Field.-bad > Select > SelectCurrent { background: $error 25%; }
     """
 
@@ -63,24 +64,23 @@ class Field(Horizontal):
     def compose(self):
         yield Label(self.label, classes="field-label")
         yield self.control
+        if not isinstance(self.control, Select):
+            yield Static(self._unit, classes="field-unit")
         yield Static(self._info(), classes="field-info")
 
-    def _info(self) -> Content:
-        unit = "" if isinstance(self.control, Select) else f"{self._unit:<6}"
-        if self._problem:
-            return Content.assemble(unit, ("⚠ " + self._problem, "bold"))
-        return Content.assemble(unit, (self._hint, "dim"))
+    def _info(self) -> str:
+        return "⚠ " + self._problem if self._problem else self._hint
 
-    def _refresh_info(self) -> None:
-        if self.is_mounted and self.children:
-            self.query_one(".field-info", Static).update(self._info())
+    def _mounted(self) -> bool:
+        return self.is_mounted and bool(self.children)
 
     def set_problem(self, message: str | None) -> None:
         if message == self._problem:
             return
         self._problem = message
         self.set_class(message is not None, "-bad")
-        self._refresh_info()
+        if self._mounted():
+            self.query_one(".field-info", Static).update(self._info())
 
     @property
     def problem(self) -> str | None:
@@ -89,12 +89,14 @@ class Field(Horizontal):
     def set_unit(self, text: str) -> None:
         if text != self._unit:
             self._unit = text
-            self._refresh_info()
+            if self._mounted() and not isinstance(self.control, Select):
+                self.query_one(".field-unit", Static).update(text)
 
     def set_hint(self, text: str) -> None:
         if text != self._hint:
             self._hint = text
-            self._refresh_info()
+            if self._mounted() and not self._problem:
+                self.query_one(".field-info", Static).update(self._info())
 
 
 def tube_options(current: str | None = None) -> list[tuple[str, str]]:

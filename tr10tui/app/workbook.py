@@ -43,7 +43,8 @@ from .widgets import (
 )
 
 #: Actions that open a dialog; not offered while another dialog is open.
-_DIALOG_ACTIONS = {"save", "save_as", "open", "new", "new_blank", "help", "quit"}
+_DIALOG_ACTIONS = {"save", "save_as", "open", "new", "new_blank", "help", "quit", "toggle_units",
+                   "toggle_practice", "add_stage"}
 #: The step views, top to bottom ("4.2", "4.3": upper stages).
 STEP_NUMBERS = ("1", "2", "3", "4", "4.2", "4.3", "5", "6", "7", "8")
 
@@ -103,16 +104,17 @@ class WorkbookApp(App[int]):
             yield StepView(
                 "2",
                 self._number_field("Drag coefficient C_D", "rocket.cd", "", "cd",
-                                   hint="0.75 is the report's usual guess"),
+                                   hint="the report assumes 0.75"),
                 self._number_field("C_DA (typed)", "rocket.cda_in2", "in²", "cda",
-                                   hint="leave blank to use C_D × πd²/4"),
+                                   hint="blank: C_D × πd²/4"),
             )
             yield StepView(
                 "3",
                 self._number_field("Launch-site altitude", "site.altitude_ft", "ft", "site-altitude",
                                    placeholder="0", hint="blank: sea level"),
                 self._number_field("Launch temperature", "site.temperature_f", "°F", "site-temperature",
-                                   placeholder=units.input_text(59.0, "°F", system), hint="blank: 59 °F"),
+                                   placeholder=units.input_text(59.0, "°F", system),
+                                   hint=_standard_temperature(system)),
             )
             # Below the fold: mounted just after the first frame (each fills itself in on mount).
             for number in STEP_NUMBERS[3:]:
@@ -369,6 +371,7 @@ class WorkbookApp(App[int]):
                 f.set_unit(units.unit_label(control.unit, system) if control.unit else "")
         temperature = self.query_one("#site-temperature", FieldInput)
         temperature.placeholder = units.input_text(59.0, "°F", system)
+        temperature.parent.set_hint(_standard_temperature(system))
         for k in range(1, len(ws.stages) + 1):
             self._refill_stage(k)
         self._fill_tube_placeholder()
@@ -613,6 +616,10 @@ class WorkbookApp(App[int]):
         from .screens import HelpScreen
 
         await self.push_screen(HelpScreen())
+
+
+def _standard_temperature(system: str) -> str:
+    return "blank: " + units.quantity(59.0, "°F", 0, system).replace(".0 ", " ")
 
 
 def catalogue_tube(name: str | None):

@@ -1,0 +1,44 @@
+"""Pictures of the workbook (pytest-textual-snapshot): review an SVG before accepting it."""
+
+from apphelp import WORKSHEETS
+
+from tr10tui.app import make_app
+from tr10tui.worksheet import sample_problem
+
+
+def test_main_screen_80x24(snap_compare):
+    """A first run: the report's sample problem at the smallest supported size."""
+    assert snap_compare(make_app(), terminal_size=(80, 24))
+
+
+def test_main_screen_scrolled_to_the_delay_check(snap_compare):
+    """Step 8 and its verdict, the summary still in view."""
+
+    async def scroll(pilot):
+        await pilot.pause()
+        pilot.app.query_one("#work-area").scroll_end(animate=False)
+        await pilot.pause()
+
+    assert snap_compare(make_app(WORKSHEETS / "cherokee-d.toml"), terminal_size=(100, 30),
+                        run_before=scroll)
+
+
+def test_a_worksheet_with_errors(snap_compare):
+    """Bad values marked beside their fields; the steps that need them say why."""
+    ws = sample_problem()
+    ws.empty_weight_oz = "0.4x"
+    ws.stages[0].count = 2.5
+    ws.site_temperature_f = 140.0
+    assert snap_compare(make_app(worksheet=ws), terminal_size=(100, 40))
+
+
+def test_practice_mode(snap_compare):
+    async def practice(pilot):
+        await pilot.pause()
+        await pilot.press("f5")
+        await pilot.pause()
+        pilot.app.clear_notifications()
+        await pilot.pause()
+
+    assert snap_compare(make_app(WORKSHEETS / "astron-alpha.toml"), terminal_size=(100, 40),
+                        run_before=practice)
