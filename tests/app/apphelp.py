@@ -7,7 +7,7 @@ from textual.widgets import Input
 
 REPO = Path(__file__).resolve().parents[2]
 WORKSHEETS = REPO / "worksheets"
-SIZE = (100, 40)
+SIZE = (80, 24)
 
 
 def text(widget) -> str:
@@ -79,3 +79,12 @@ async def type_into(pilot, input_id: str, value: str, *, pilot_keys: bool = Fals
 
 def _key(ch: str) -> str:
     return {".": "full_stop", "-": "minus", " ": "space", "/": "slash"}.get(ch, ch)
+
+
+async def click(pilot, target) -> None:
+    """Scroll ``target`` (a widget or a selector) into view and click it."""
+    widget = pilot.app.screen.query_one(target) if isinstance(target, str) else target
+    widget.scroll_visible(animate=False)
+    await pilot.pause()
+    await pilot.click(widget)
+    await pilot.pause()

@@ -1,6 +1,6 @@
 """Files in the workbook: save, save as, open, new, the unsaved-changes prompt, failed saves."""
 
-from apphelp import SIZE, WORKSHEETS, _key, summary, type_into
+from apphelp import SIZE, WORKSHEETS, _key, click, summary, type_into
 
 from tr10tui.app import make_app, run_app
 from tr10tui.app.screens import ChoiceScreen, MessageScreen, OpenScreen, PathScreen
@@ -24,8 +24,7 @@ async def test_save_asks_a_name_the_first_time_then_reopening_gives_the_same_wor
         await pilot.pause()
         await type_into(pilot, "title", "My rocket")
         await type_into(pilot, "empty-weight", "0.52")
-        await pilot.click("#add-stage")
-        await pilot.pause()
+        await click(pilot, "#add-stage")
         await type_into(pilot, "stage-1-airframe", "0.3")
         assert app.title.endswith("*")
         await pilot.press("ctrl+s")
@@ -67,8 +66,7 @@ async def test_save_as_and_replacing_a_file(tmp_path):
         await pilot.pause()
         await _answer_path(pilot, second)
         assert isinstance(app.screen, ChoiceScreen)  # b.toml exists: replace it?
-        await pilot.click("#choice-replace")
-        await pilot.pause()
+        await click(pilot, "#choice-replace")
         assert app.path == second
     assert load(second) == load(WORKSHEETS / "astron-alpha.toml")
 
@@ -95,8 +93,7 @@ async def test_quitting_with_unsaved_changes_asks_first():
         assert app.worksheet.empty_weight_oz == 0.5
         await pilot.press("ctrl+q")
         await pilot.pause()
-        await pilot.click("#choice-discard")
-        await pilot.pause()
+        await click(pilot, "#choice-discard")
     assert app.return_code == 0
 
 
@@ -109,8 +106,7 @@ async def test_new_with_unsaved_changes_can_save_first(tmp_path):
         await pilot.press("ctrl+n")
         await pilot.pause()
         assert isinstance(app.screen, ChoiceScreen)
-        await pilot.click("#choice-save")
-        await pilot.pause()
+        await click(pilot, "#choice-save")
         await _answer_path(pilot, target)
         assert load(target).empty_weight_oz == 0.5
         # Then the new worksheet: the sample problem again.

@@ -1,6 +1,6 @@
 """Practice mode: blank results, the student's answers marked right or wrong, answers on request."""
 
-from apphelp import SIZE, results, step_text, summary
+from apphelp import SIZE, click, results, step_text, summary
 
 from tr10tui.app import make_app
 
@@ -49,8 +49,7 @@ async def test_practice_mode_marks_answers_and_gives_nothing_away():
         assert "1 of 9" not in summary(app) and "2 of 9 answers right" in summary(app)
         # Show gives that one answer, and no other.
         row = _row(app, "6", "s_c_ft")
-        await pilot.click(row.query_one(".reveal"))
-        await pilot.pause()
+        await click(pilot, row.query_one(".reveal"))
         mark = str(_row(app, "6", "s_c_ft").query_one(".answer-mark").render())
         assert mark.startswith("answer: 503 ft") and "report 510 ft" in mark
         assert str(_row(app, "7", "apogee_ft").query_one(".answer-mark").render()) == ""

@@ -37,8 +37,6 @@ def test_practice_mode(snap_compare):
         await pilot.pause()
         await pilot.press("f5")
         await pilot.pause()
-        pilot.app.clear_notifications()
-        await pilot.pause()
 
     assert snap_compare(make_app(WORKSHEETS / "astron-alpha.toml"), terminal_size=(100, 40),
                         run_before=practice)

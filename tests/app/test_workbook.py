@@ -1,7 +1,7 @@
 """The work area: the report's examples, typing, bad input, clusters, stages, verdicts, units."""
 
 import pytest
-from apphelp import SIZE, WORKSHEETS, problem, results, shown, step_text, summary, type_into
+from apphelp import SIZE, WORKSHEETS, click, problem, results, shown, step_text, summary, type_into
 
 from tr10tui.app import make_app
 from tr10tui.worksheet import Stage, Worksheet, sample_problem
@@ -19,18 +19,16 @@ MODEL_APOGEE_FT = {
 }
 
 
-@pytest.mark.parametrize("name", sorted(MODEL_APOGEE_FT))
-async def test_each_report_example_opens_and_shows_its_apogee(name):
-    app = make_app(WORKSHEETS / name)
+async def test_a_worksheet_given_on_the_command_line_opens():
+    app = make_app(WORKSHEETS / "astron-alpha.toml")
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
-        apogee = f"{round(MODEL_APOGEE_FT[name])} ft"
-        assert f"Apogee {apogee}" in summary(app)
-        assert f"Apogee = {apogee}" in results(app, "7")
-        assert name in app.title and "*" not in app.title
+        assert "Apogee 357 ft" in summary(app)  # physics.md: 357.0 ft
+        assert app.title == "astron-alpha.toml" and app.sub_title == "Astron Alpha"
+        assert not app.modified
 
 
-async def test_every_bundled_worksheet_opens_in_the_app_without_problems():
+async def test_each_bundled_worksheet_opens_and_shows_its_apogee():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
@@ -41,10 +39,13 @@ async def test_every_bundled_worksheet_opens_in_the_app_without_problems():
             assert app.path == path and app.title == path.name
             assert "Apogee —" not in summary(app), path.name
             assert len(app.query("StageEditor")) == len(app.worksheet.stages)
-            assert f"Apogee = {app.solution.results['apogee_ft']:.0f} ft" in results(app, "7")
+            if path.name in MODEL_APOGEE_FT:
+                apogee = f"{round(MODEL_APOGEE_FT[path.name])} ft"
+                assert f"Apogee {apogee}" in summary(app), path.name
+                assert f"Apogee = {apogee}" in results(app, "7"), path.name
 
 
-async def test_a_new_workbook_is_the_reports_sample_problem():
+async def test_a_new_workbook_is_the_sample_problem_and_typing_updates_steps_3_to_8():
     app = make_app()
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
@@ -55,17 +56,14 @@ async def test_a_new_workbook_is_the_reports_sample_problem():
         # The report's own readings sit beside the model's values.
         assert "report 571 ft" in results(app, "7")
         assert "report 61 ft" in results(app, "4")
-
-
-async def test_typing_a_new_weight_updates_steps_3_to_8():
-    app = make_app()
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
+        # Typing a new weight updates steps 3 to 8, key by key.
         before = {n: results(app, n) for n in ("1", "2", "3", "4", "5", "6", "7", "8")}
         await type_into(pilot, "empty-weight", "0.6", pilot_keys=True)
         assert app.worksheet.empty_weight_oz == 0.6
         after = {n: results(app, n) for n in before}
-        assert after["2"] == before["2"]  # C_DA does not depend on the weight
+        # C_DA does not depend on the weight; the report's readings (for 0.43 oz) are gone.
+        assert after["2"] == before["2"].split("   report")[0] == "C_DA = 0.33 in²"
+        assert not any("report" in text for text in after.values())
         for n in ("1", "3", "4", "5", "6", "7", "8"):
             assert after[n] != before[n], n
         assert "W_I = 1.17 oz" in after["1"]
@@ -117,33 +115,25 @@ async def test_a_bad_value_marks_its_field_and_blocks_the_steps_that_need_it():
             assert problem(app, input_id) is None, case
             assert app.solution.ok, case
             assert summary(app) == initial, case
-
-
-async def test_an_unknown_body_tube_from_a_file_is_marked():
-    ws = sample_problem()
-    ws.body_tube, ws.diameter_in, ws.cda_in2 = "BT-99", None, None
-    app = make_app(worksheet=ws)
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
-        reason = problem(app, "body-tube")
-        assert reason and "unknown body tube 'BT-99'" in reason
-        assert "—" in results(app, "2") and "—" not in results(app, "1")
-        assert "BT-99" in str(app.query_one("#body-tube").value)
-
-
-async def test_a_rocket_too_heavy_to_lift_off_is_said_plainly():
-    app = make_app()
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
+        # A rocket too heavy to lift off: said plainly, at the motor.
         await type_into(pilot, "empty-weight", "40")
         reason = problem(app, "stage-1-motor")
         assert reason and "cannot lift off" in reason
         for n in "45678":
             assert "—" in results(app, n)
         assert "cannot lift off" in summary(app)
+        # An unknown body tube from a file.
+        ws = sample_problem()
+        ws.body_tube, ws.diameter_in, ws.cda_in2 = "BT-99", None, None
+        await app.replace_worksheet(ws, None)
+        await pilot.pause()
+        reason = problem(app, "body-tube")
+        assert reason and "unknown body tube 'BT-99'" in reason
+        assert "—" in results(app, "2") and "—" not in results(app, "1")
+        assert app.query_one("#body-tube").value == "BT-99"
 
 
-async def test_picking_a_typed_diameter_and_a_tube():
+async def test_picking_a_tube_a_typed_diameter_and_another_motor():
     ws = sample_problem()
     ws.cda_in2 = None
     app = make_app(worksheet=ws)
@@ -156,12 +146,7 @@ async def test_picking_a_typed_diameter_and_a_tube():
         await pilot.pause()
         assert app.worksheet.body_tube == "BT-50" and app.worksheet.diameter_in is None
         assert "(0.976 in.)" in step_text(app, "2")
-
-
-async def test_picking_another_motor_fills_in_its_catalogue_figures():
-    app = make_app()
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
+        # The motor: its catalogue figures, and typed ones in their place.
         await type_into(pilot, "stage-1-motor-weight", "0.6")
         assert app.worksheet.stages[0].motor_weight_oz == 0.6
         # Another delay of the same motor keeps the typed weight...
@@ -178,7 +163,7 @@ async def test_picking_another_motor_fills_in_its_catalogue_figures():
         assert "Figure 7A" in step_text(app, "4")
 
 
-async def test_editing_a_cluster():
+async def test_editing_a_cluster_and_a_two_stage_worksheet():
     app = make_app(WORKSHEETS / "gemini-titan.toml")
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
@@ -188,6 +173,15 @@ async def test_editing_a_cluster():
         assert app.worksheet.stages[0].count == 3
         assert "3(0.78 oz.)" in step_text(app, "1")
         assert "W_actual = 6.14 oz" in results(app, "1")
+        await app.open_file(WORKSHEETS / "two-stage.toml")
+        await pilot.pause()
+        assert app.query_one("#step-4-2").display
+        text = step_text(app, "4.2")
+        assert "Stage 2 thrusting" in text and "(C1)" in text and "V_B2 =" in text
+        assert app.query_one("#stage-1-airframe").value == "0.45"
+        await type_into(pilot, "stage-2-motor-weight", "1.0")
+        assert app.worksheet.stages[1].motor_weight_oz == 1.0
+        assert "Stage 2: Engine = C6-7" in step_text(app, "1")
 
 
 async def test_adding_and_removing_stages():
@@ -195,8 +189,7 @@ async def test_adding_and_removing_stages():
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
         assert not app.query_one("#step-4-2").display
-        await pilot.click("#add-stage")
-        await pilot.pause()
+        await click(pilot, "#add-stage")
         ws = app.worksheet
         assert [s.motor for s in ws.stages] == ["A8-0", "A8-3"]
         assert app.query_one("#step-4-2").display
@@ -204,29 +197,16 @@ async def test_adding_and_removing_stages():
         await type_into(pilot, "stage-1-airframe", "0.3")
         assert ws.stages[0].airframe_oz == 0.3
         assert "Booster airframe = 0.3 oz." in step_text(app, "1")
-        await pilot.click("#add-stage")
-        await pilot.pause()
+        await click(pilot, "#add-stage")
         assert len(ws.stages) == 3 and app.query_one("#add-stage").disabled
         assert app.query_one("#step-4-3").display
-        await pilot.click("#remove-stage-1")
-        await pilot.pause()
+        await click(pilot, "#remove-stage-1")
         assert [s.motor for s in ws.stages] == ["A8-0", "A8-3"]
         assert ws.stages[0].airframe_oz == 0.3
-        await pilot.click("#remove-stage-1")
-        await pilot.pause()
+        await click(pilot, "#remove-stage-1")
         assert [s.motor for s in ws.stages] == ["A8-3"]
         assert not app.query_one("#step-4-2").display
         assert "Apogee 550 ft" in summary(app)
-
-
-async def test_a_two_stage_worksheet_shows_the_upper_stage_step():
-    app = make_app(WORKSHEETS / "two-stage.toml")
-    async with app.run_test(size=SIZE) as pilot:
-        await pilot.pause()
-        assert app.query_one("#step-4-2").display
-        text = step_text(app, "4.2")
-        assert "Stage 2 thrusting" in text and "(C1)" in text and "V_B2 =" in text
-        assert app.query_one("#stage-1-airframe").value == "0.45"
 
 
 def _worksheet(motor, empty=0.43, cda=0.33):
@@ -285,15 +265,17 @@ async def test_the_units_switch_shows_and_takes_metric_and_stores_report_units()
         assert "ft" in summary(app)
 
 
-async def test_help_and_themes():
-    app = make_app()
+async def test_at_80_by_24_the_summary_stays_in_view_and_help_and_themes_work():
+    from tr10tui.app.screens import HelpScreen
+
+    app = make_app(WORKSHEETS / "three-stage.toml")
     async with app.run_test(size=(80, 24)) as pilot:
         await pilot.pause()
         await pilot.press("f1")
         await pilot.pause()
-        from tr10tui.app.screens import HelpScreen
-
         assert isinstance(app.screen, HelpScreen)
+        assert "Instructions" in app.screen.query_one("#help-text").source or \
+            "instructions" in app.screen.query_one("#help-text").source
         await pilot.press("escape")
         await pilot.pause()
         assert not isinstance(app.screen, HelpScreen)
@@ -302,12 +284,6 @@ async def test_help_and_themes():
         assert app.theme != dark
         await pilot.press("f6")
         assert app.theme == dark
-
-
-async def test_the_summary_stays_in_view_at_80_by_24():
-    app = make_app(WORKSHEETS / "three-stage.toml")
-    async with app.run_test(size=(80, 24)) as pilot:
-        await pilot.pause()
         area = app.query_one("#work-area")
         area.scroll_end(animate=False)
         await pilot.pause()

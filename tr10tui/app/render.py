@@ -228,5 +228,7 @@ def _advice(v: Verdict, system: str) -> str:
     parts = []
     if v.recommended_designation and v.recommended_delay_s != v.delay_s:
         parts.append(f"use the {v.recommended_designation} instead")
+    elif v.recommended_designation and v.kind in ("before", "after"):
+        parts.append("the closest delay made")
     parts.append("ejection at " + units.quantity(v.ejection_altitude_ft, "ft", 0, system))
     return " · ".join(parts)

@@ -2,6 +2,7 @@
 
 from functools import cache
 
+from rich.text import Text
 from textual.containers import Horizontal, Vertical
 from textual.content import Content
 from textual.geometry import Size
@@ -43,7 +44,7 @@ class Field(Horizontal):
     Field { height: auto; }
     Field > .field-label { width: 24; padding-right: 1; }
     Field > FieldInput { width: 14; }
-    Field > Select { width: 21; margin-right: 1; }
+    Field > Select { width: 24; margin-right: 1; }
     Field > .field-unit { width: 7; padding-left: 1; }
     Field > .field-info { width: 1fr; color: $text-muted; }
     Field.-bad > .field-label { color: $text-error; text-style: bold; }
@@ -99,11 +100,17 @@ class Field(Horizontal):
                 self.query_one(".field-info", Static).update(self._info())
 
 
-def tube_options(current: str | None = None) -> list[tuple[str, str]]:
+def _prompt(text: str) -> Text:
+    # Rich Text, not str: Textual 8's Select type-to-search only searches Text
+    # prompts (typing "C6" in the open list jumps to the C6 motors).
+    return Text(text)
+
+
+def tube_options(current: str | None = None) -> list[tuple[Text, str]]:
     """The catalogue's tubes, and ``current`` marked when the catalogue lacks it."""
-    options = [(t.name, t.name) for t in all_tubes()]
+    options = [(_prompt(t.name), t.name) for t in all_tubes()]
     if current and current not in {v for _, v in options}:
-        options.append((f"{current} (not in the catalogue)", current))
+        options.append((_prompt(f"{current} (not in the catalogue)"), current))
     return options
 
 
@@ -123,14 +130,15 @@ def _catalogue_designations() -> tuple[tuple[str, str], ...]:
         for delay in motor.delays:
             name = designation(motor, delay)
             old = motor.discontinued or delay in motor.discontinued_delays
-            out.append((f"{name} (no longer made)" if old else name, name))
+            out.append((f"{name} (not made)" if old else name, name))
     return tuple(out)
 
 
-def motor_options(current: str | None) -> list[tuple[str, str]]:
-    options = list(_catalogue_designations())
+def motor_options(current: str | None) -> list[tuple[Text, str]]:
+    """Every designation of the catalogue ("(not made)": no longer available), and ``current``."""
+    options = [(_prompt(label), value) for label, value in _catalogue_designations()]
     if current and current not in {v for _, v in options}:
-        options.append((f"{current} (not in the catalogue)", current))
+        options.append((_prompt(f"{current} (not in the catalogue)"), current))
     return options
 
 
@@ -223,7 +231,7 @@ class StageEditor(Vertical):
         yield self._number("count", "Motors in the cluster", "", f"stage-{k}-count")
         if k < n or st.airframe_oz is not None:
             yield self._number("airframe_oz", "Booster airframe", "oz", f"stage-{k}-airframe",
-                               placeholder="0")
+                               placeholder="0", hint="drops with the stage")
         for attr, label, unit, _ in OVERRIDE_FIELDS:
             catalogue = catalogue_value(st, attr)
             placeholder = "" if catalogue is None else units.input_text(catalogue, unit, system)

@@ -79,7 +79,8 @@ class WorkbookApp(App[int]):
         self.origin = origin
         self.modified = False
         self.base_dir = path.parent if path else Path.cwd()
-        self.solution: Solution = solve(worksheet, self.base_dir)
+        self._loaded_inputs = _inputs(worksheet)
+        self.solution: Solution = self._solve()
         self.answers = render.Practice()
         self._fields: list[Field] | None = None
 
@@ -144,8 +145,16 @@ class WorkbookApp(App[int]):
 
     def recompute(self) -> None:
         """Solve the worksheet again and show the result (every edit ends here)."""
-        self.solution = solve(self.worksheet, self.base_dir)
+        self.solution = self._solve()
         self._show_solution()
+
+    def _solve(self) -> Solution:
+        """The solution to show.  The report's readings belong to the inputs the
+        worksheet was opened with: once an input changes they are left out."""
+        ws = self.worksheet
+        if ws.report and _inputs(ws) != self._loaded_inputs:
+            ws = ws.copy(report={})
+        return solve(ws, self.base_dir)
 
     def _all_fields(self) -> list[Field]:
         if self._fields is None:
@@ -376,16 +385,12 @@ class WorkbookApp(App[int]):
             self._refill_stage(k)
         self._fill_tube_placeholder()
         self._show_solution()
-        self.notify("Units: " + ("metric (g, mm, m, m/s)" if system == units.METRIC
-                                 else "the report's (oz, in, ft, ft/s)"), timeout=2)
 
     def action_toggle_practice(self) -> None:
         self.practice = not self.practice
 
     def watch_practice(self, on: bool) -> None:
         self._show_solution()
-        self.notify("Practice mode: type each step's value and press Enter." if on
-                    else "Practice mode off: the work area is filled in.", timeout=3)
 
     @on(Input.Changed, ".answer")
     def _answer_typed(self, event: Input.Changed) -> None:
@@ -585,9 +590,10 @@ class WorkbookApp(App[int]):
         self.base_dir = base_dir or (path.parent if path else Path.cwd())
         self.modified = False
         self.answers.clear()
+        self._loaded_inputs = _inputs(ws)
         await self._rebuild_stages()
         self._fill_inputs()
-        self.solution = solve(ws, self.base_dir)
+        self.solution = self._solve()
         self._show_solution()
         self._update_title()
         self.query_one("#work-area").scroll_home(animate=False)
@@ -616,6 +622,11 @@ class WorkbookApp(App[int]):
         from .screens import HelpScreen
 
         await self.push_screen(HelpScreen())
+
+
+def _inputs(ws: Worksheet) -> Worksheet:
+    """The worksheet's inputs alone (no report readings, no other tables)."""
+    return ws.copy(report={}, extra={})
 
 
 def _standard_temperature(system: str) -> str:
