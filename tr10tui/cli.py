@@ -61,12 +61,8 @@ def main(argv=None) -> int:
 
 
 def _run_app(path) -> int:
-    try:
-        from .app import run_app
-    except ImportError:  # the workbook is not built yet: show the solved sample problem
-        from .commands.solve import print_sample
+    from .app import run_app  # textual is imported only when the workbook runs
 
-        return print_sample()
     return run_app(path)
 
 

@@ -5,7 +5,7 @@ import sys
 from pathlib import Path
 
 from ..errors import InputError
-from ..worksheet import load, sample_problem, solve
+from ..worksheet import load, solve
 from ..worksheet.curves import thrust_curve_flight
 from ..worksheet.render import page_lines, to_markdown
 
@@ -70,9 +70,3 @@ def print_solution(sol, thrust_curve=None) -> None:
             continue
         indent = "    " if kind in ("line", "formula", "note", "result", "blocked") else ""
         console.print(Text(indent + text, style=_STYLES.get(kind, "")))
-
-
-def print_sample() -> int:
-    """Print the report's solved sample problem (what ``tr10tui`` shows without its workbook)."""
-    print_solution(solve(sample_problem()))
-    return 0
