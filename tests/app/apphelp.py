@@ -63,8 +63,7 @@ async def type_into(pilot, input_id: str, value: str, *, pilot_keys: bool = Fals
     """
     app = pilot.app
     entry = app.query_one("#" + input_id, Input)
-    entry.focus()
-    await pilot.pause()
+    entry.focus()  # queued on the app before the keys below, so no pause is needed
     entry.action_end()
     entry.action_delete_left_all()
     if pilot_keys:

@@ -1,14 +1,27 @@
 """Pictures of the workbook (pytest-textual-snapshot): review an SVG before accepting it."""
 
 from apphelp import WORKSHEETS
+from textual.widgets import Input
 
 from tr10tui.app import make_app
 from tr10tui.worksheet import sample_problem
 
 
+async def _steady(pilot) -> None:
+    """Wait for the screen to settle, with the text cursor shown (not blinking)."""
+    await pilot.pause()
+    # Answer rows (practice mode) are mounted after a key: wait until each is composed.
+    while not all(row.children for row in pilot.app.query("PracticeRow")):
+        await pilot.pause(0.05)
+    for entry in pilot.app.query(Input):
+        entry.cursor_blink = False
+    await pilot.pause()
+    await pilot.wait_for_scheduled_animations()
+
+
 def test_main_screen_80x24(snap_compare):
     """A first run: the report's sample problem at the smallest supported size."""
-    assert snap_compare(make_app(), terminal_size=(80, 24))
+    assert snap_compare(make_app(), terminal_size=(80, 24), run_before=_steady)
 
 
 def test_main_screen_scrolled_to_the_delay_check(snap_compare):
@@ -17,7 +30,7 @@ def test_main_screen_scrolled_to_the_delay_check(snap_compare):
     async def scroll(pilot):
         await pilot.pause()
         pilot.app.query_one("#work-area").scroll_end(animate=False)
-        await pilot.pause()
+        await _steady(pilot)
 
     assert snap_compare(make_app(WORKSHEETS / "cherokee-d.toml"), terminal_size=(100, 30),
                         run_before=scroll)
@@ -29,14 +42,16 @@ def test_a_worksheet_with_errors(snap_compare):
     ws.empty_weight_oz = "0.4x"
     ws.stages[0].count = 2.5
     ws.site_temperature_f = 140.0
-    assert snap_compare(make_app(worksheet=ws), terminal_size=(100, 40))
+    assert snap_compare(make_app(worksheet=ws), terminal_size=(100, 40), run_before=_steady)
 
 
 def test_practice_mode(snap_compare):
+    """Blank answer fields in place of the results; the summary gives nothing away."""
+
     async def practice(pilot):
         await pilot.pause()
         await pilot.press("f5")
-        await pilot.pause()
+        await _steady(pilot)
 
     assert snap_compare(make_app(WORKSHEETS / "astron-alpha.toml"), terminal_size=(100, 40),
                         run_before=practice)

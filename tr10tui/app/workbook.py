@@ -15,7 +15,6 @@ from textual.binding import Binding
 from textual.containers import Vertical, VerticalScroll
 from textual.lazy import Lazy
 from textual.reactive import var
-from textual.screen import ModalScreen
 from textual.widgets import Button, Footer, Header, Input, Select
 
 from ..catalog import all_motors, designation, get_tube
@@ -138,7 +137,7 @@ class WorkbookApp(App[int]):
         self.call_after_refresh(self._first_focus)
 
     def _first_focus(self) -> None:
-        if self.focused is None and not isinstance(self.screen, ModalScreen):
+        if self.focused is None and self.screen is self.screen_stack[0]:
             self.query_one("#title").focus()
 
     # ------------------------------------------------------------------ showing the solution
@@ -293,6 +292,9 @@ class WorkbookApp(App[int]):
             return
         old, new = catalogue_motor(st.motor), catalogue_motor(value)
         st.motor = value
+        if st.motor_file and new is not None:
+            # A catalogue motor picked for a stage that read a motor file: the catalogue's.
+            st.motor_file, st.delay_s = None, None
         if old is None or new is None or old.code != new.code:
             # Another motor: its catalogue figures replace the old motor's overrides.
             for attr, _ in fields.OVERRIDES:
@@ -429,9 +431,14 @@ class WorkbookApp(App[int]):
     # ------------------------------------------------------------------ files
 
     def check_action(self, action: str, parameters) -> bool | None:
-        if action in _DIALOG_ACTIONS and isinstance(self.screen, ModalScreen):
+        # One question at a time: while a dialog waits for an answer, the keys that
+        # would open another are off (the help screen and the palette do not count).
+        if action in _DIALOG_ACTIONS and self.dialog_open():
             return False
         return True
+
+    def dialog_open(self) -> bool:
+        return any(w.group == "dialog" and not w.is_finished for w in self.workers)
 
     def get_system_commands(self, screen):
         yield from super().get_system_commands(screen)
