@@ -1,6 +1,6 @@
 """Files in the workbook: save, save as, open, new, the unsaved-changes prompt, failed saves."""
 
-from apphelp import SIZE, WORKSHEETS, _key, click, summary, type_into
+from apphelp import SIZE, WORKSHEETS, _key, click, results, summary, type_into
 
 from tr10tui.app import make_app, run_app
 from tr10tui.app.screens import ChoiceScreen, MessageScreen, OpenScreen, PathScreen
@@ -23,6 +23,8 @@ async def test_save_asks_a_name_the_first_time_then_reopening_gives_the_same_wor
     async with app.run_test(size=SIZE) as pilot:
         await pilot.pause()
         await type_into(pilot, "title", "My rocket")
+        assert app.sub_title == "My rocket" and app.modified
+        assert "report 571 ft" in results(app, "7")  # a new title keeps the report's readings
         await type_into(pilot, "empty-weight", "0.52")
         await click(pilot, "#add-stage")
         await type_into(pilot, "stage-1-airframe", "0.3")

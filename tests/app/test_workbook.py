@@ -245,7 +245,7 @@ async def test_the_units_switch_shows_and_takes_metric_and_stores_report_units()
         await pilot.pause()
         await pilot.press("f4")
         await pilot.pause()
-        assert app.units == "metric"
+        assert app.unit_system == "metric"
         assert app.query_one("#empty-weight").value == "12.19"  # 0.43 oz
         assert "Apogee 167.5 m" in summary(app)  # 549.5 ft
         assert "12.2 g" in step_text(app, "1")
@@ -259,7 +259,7 @@ async def test_the_units_switch_shows_and_takes_metric_and_stores_report_units()
         await type_into(pilot, "site-temperature", "15")
         await pilot.press("f4")
         await pilot.pause()
-        assert app.units == "report"
+        assert app.unit_system == "report"
         assert app.query_one("#empty-weight").value == "0.6"
         assert app.query_one("#site-temperature").value == "59"
         assert "ft" in summary(app)

@@ -68,7 +68,8 @@ class WorkbookApp(App[int]):
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
-    units: var[str] = var(units.REPORT, init=False)
+    #: "report" (oz, in, ft, ft/s) or "metric" (g, mm, m, m/s), for display and entry.
+    unit_system: var[str] = var(units.REPORT, init=False)
     practice: var[bool] = var(False, init=False)
 
     def __init__(self, worksheet: Worksheet, path: Path | None = None, *, origin: str | None = None):
@@ -86,7 +87,7 @@ class WorkbookApp(App[int]):
     # ------------------------------------------------------------------ layout
 
     def compose(self):
-        ws, system = self.worksheet, self.units
+        ws, system = self.worksheet, self.unit_system
         yield Header(icon="▲")
         yield Summary(id="summary")
         with VerticalScroll(id="work-area"):
@@ -122,13 +123,13 @@ class WorkbookApp(App[int]):
         yield Footer()
 
     def _number_field(self, label, path, unit, input_id, placeholder="", hint=""):
-        value = units.input_text(fields.get(self.worksheet, path), unit, self.units)
+        value = units.input_text(fields.get(self.worksheet, path), unit, self.unit_system)
         return Field(label, FieldInput(path, unit, value=value, placeholder=placeholder, id=input_id),
-                     path=path, unit=units.unit_label(unit, self.units) if unit else "", hint=hint)
+                     path=path, unit=units.unit_label(unit, self.unit_system) if unit else "", hint=hint)
 
     def _stage_editors(self) -> list[StageEditor]:
         n = len(self.worksheet.stages)
-        return [StageEditor(k, n, st, self.units) for k, st in enumerate(self.worksheet.stages, start=1)]
+        return [StageEditor(k, n, st, self.unit_system) for k, st in enumerate(self.worksheet.stages, start=1)]
 
     def on_mount(self) -> None:
         self._fill_tube_placeholder()
@@ -161,7 +162,7 @@ class WorkbookApp(App[int]):
         return self._fields
 
     def _show_solution(self) -> None:
-        sol, system = self.solution, self.units
+        sol, system = self.solution, self.unit_system
         practice = self.answers if self.practice else None
         shown = set()
         for f in self._all_fields():
@@ -183,7 +184,7 @@ class WorkbookApp(App[int]):
             step = self._missing_step(view.number, len(self.worksheet.stages))
         view.display = step is not None
         if step is not None:
-            view.show(render.effective(step, sol), self.units, self.answers if self.practice else None)
+            view.show(render.effective(step, sol), self.unit_system, self.answers if self.practice else None)
 
     def _missing_step(self, number: str, n: int) -> Step | None:
         """A step the solution left out because an earlier one is blocked."""
@@ -229,7 +230,7 @@ class WorkbookApp(App[int]):
         if entry.path == "title":
             value = event.value
         else:
-            value = units.parse_input(event.value, entry.unit, self.units)
+            value = units.parse_input(event.value, entry.unit, self.unit_system)
         if fields.same(fields.get(ws, entry.path), value):
             return
         if entry.path == "rocket.diameter_in" and ws.body_tube and isinstance(value, float):
@@ -269,14 +270,14 @@ class WorkbookApp(App[int]):
             ws.diameter_in = None
         ws.body_tube = value
         with diameter.prevent(Input.Changed):
-            diameter.value = units.input_text(ws.diameter_in, "in", self.units)
+            diameter.value = units.input_text(ws.diameter_in, "in", self.unit_system)
         self._fill_tube_placeholder()
         self._edited()
 
     def _fill_tube_placeholder(self) -> None:
         tube = catalogue_tube(self.worksheet.body_tube)
         diameter = self.query_one("#diameter", FieldInput)
-        diameter.placeholder = "" if tube is None else units.input_text(tube.diameter_in, "in", self.units)
+        diameter.placeholder = "" if tube is None else units.input_text(tube.diameter_in, "in", self.unit_system)
         field = diameter.parent
         if isinstance(field, Field):
             field.set_hint(f"the {tube.name}'s" if tube is not None else "typed")
@@ -307,16 +308,16 @@ class WorkbookApp(App[int]):
         st = self.worksheet.stages[k - 1]
         editor = self.query_one(f"#stage-{k}", StageEditor)
         for f in editor.query(Field):
-            f.set_unit(units.unit_label(f.control.unit, self.units)
+            f.set_unit(units.unit_label(f.control.unit, self.unit_system)
                        if isinstance(f.control, FieldInput) and f.control.unit else "")
             if isinstance(f.control, MotorSelect):
                 f.set_hint(motor_hint(st))
         for attr, unit in fields.OVERRIDES:
             entry = editor.query_one(f"#stage-{k}-" + OVERRIDE_IDS[attr], FieldInput)
             catalogue = catalogue_value(st, attr)
-            entry.placeholder = "" if catalogue is None else units.input_text(catalogue, unit, self.units)
+            entry.placeholder = "" if catalogue is None else units.input_text(catalogue, unit, self.unit_system)
             with entry.prevent(Input.Changed):
-                entry.value = units.input_text(getattr(st, attr), unit, self.units)
+                entry.value = units.input_text(getattr(st, attr), unit, self.unit_system)
         self._refresh_override_hints()
 
     def _refresh_override_hints(self) -> None:
@@ -325,7 +326,7 @@ class WorkbookApp(App[int]):
                 entry = self.query_one(f"#stage-{k}-" + OVERRIDE_IDS[attr], FieldInput)
                 field = entry.parent
                 if isinstance(field, Field):
-                    field.set_hint(override_hint(st, attr, unit, self.units))
+                    field.set_hint(override_hint(st, attr, unit, self.unit_system))
 
     # ------------------------------------------------------------------ stages
 
@@ -370,9 +371,9 @@ class WorkbookApp(App[int]):
     # ------------------------------------------------------------------ units and practice
 
     def action_toggle_units(self) -> None:
-        self.units = units.METRIC if self.units == units.REPORT else units.REPORT
+        self.unit_system = units.METRIC if self.unit_system == units.REPORT else units.REPORT
 
-    def watch_units(self, system: str) -> None:
+    def watch_unit_system(self, system: str) -> None:
         ws = self.worksheet
         for f in self._all_fields():
             control = f.control
@@ -462,7 +463,7 @@ class WorkbookApp(App[int]):
         bad = fields.text_in_numbers(self.worksheet)
         if bad:
             problems = [self.solution.problem_for(p) for p in bad]
-            words = [units.convert_message(p.message, self.units) if p else p_ for p, p_ in zip(problems, bad, strict=True)]
+            words = [units.convert_message(p.message, self.unit_system) if p else p_ for p, p_ in zip(problems, bad, strict=True)]
             return ("A field holds text that is not a number, so the file would not be a worksheet:\n• "
                     + "\n• ".join(words) + "\nCorrect it and save again.")
         try:
@@ -611,7 +612,7 @@ class WorkbookApp(App[int]):
             control = f.control
             if isinstance(control, FieldInput):
                 text = (ws.title if control.path == "title"
-                        else units.input_text(fields.get(ws, control.path), control.unit, self.units))
+                        else units.input_text(fields.get(ws, control.path), control.unit, self.unit_system))
                 with control.prevent(Input.Changed):
                     control.value = text
         tube = self.query_one("#body-tube", TubeSelect)
@@ -632,8 +633,8 @@ class WorkbookApp(App[int]):
 
 
 def _inputs(ws: Worksheet) -> Worksheet:
-    """The worksheet's inputs alone (no report readings, no other tables)."""
-    return ws.copy(report={}, extra={})
+    """The worksheet's flight inputs alone (no title, report readings or other tables)."""
+    return ws.copy(title="", report={}, extra={})
 
 
 def _standard_temperature(system: str) -> str:
