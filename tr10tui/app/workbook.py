@@ -43,7 +43,7 @@ from .widgets import (
 
 #: Actions that open a dialog; not offered while another dialog is open.
 _DIALOG_ACTIONS = {"save", "save_as", "open", "new", "new_blank", "help", "quit", "toggle_units",
-                   "toggle_practice", "add_stage"}
+                   "toggle_practice", "add_stage", "figure", "profile", "studies"}
 #: The step views, top to bottom ("4.2", "4.3": upper stages).
 STEP_NUMBERS = ("1", "2", "3", "4", "4.2", "4.3", "5", "6", "7", "8")
 
@@ -65,6 +65,9 @@ class WorkbookApp(App[int]):
         Binding("f5", "toggle_practice", "Practice"),
         Binding("f1", "help", "Help"),
         Binding("f6", "toggle_theme", "Light/dark", show=False),
+        Binding("f7", "figure", "Figure"),
+        Binding("f8", "profile", "Profile"),
+        Binding("f9", "studies", "Studies"),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
@@ -457,6 +460,54 @@ class WorkbookApp(App[int]):
         yield SystemCommand("Help", "TR-10's instructions for using the graphs (F1)", self.action_help)
         yield SystemCommand("Light or dark", "Switch between the light and dark theme (F6)",
                             self.action_toggle_theme)
+        yield SystemCommand("Figure", "The report's chart for the step you are in, with this "
+                            "rocket's reading (F7)", self.action_figure)
+        yield SystemCommand("Flight profile", "Altitude, velocity, acceleration and drag against "
+                            "time (F8)", self.action_profile)
+        yield SystemCommand("Experiments and studies", "The report's Appendix II and trade "
+                            "studies (F9)", self.action_studies)
+        from .studies import STUDIES  # plots load on first use, not at start-up
+
+        for key, title, help_text, _cls in STUDIES:
+            yield SystemCommand(title, help_text, lambda key=key: self.action_studies(key))
+
+    # ------------------------------------------------------------------ figures and studies
+
+    def _focused_step(self) -> str:
+        """The number of the step holding the focus ("4" when none does)."""
+        for node in self.focused.ancestors_with_self if self.focused else ():
+            if isinstance(node, StepView):
+                return str(node.id).removeprefix("step-").replace("-", ".")
+        return "4"
+
+    def action_figure(self) -> None:
+        """Open the report's figure for the focused step (Figure 5A, 11A, ...)."""
+        from .figures import FigureScreen
+
+        screen = FigureScreen.for_step(self.solution, self._focused_step())
+        if screen is None:  # a step that reads no chart: the burnout chart
+            screen = FigureScreen.for_step(self.solution, "4")
+        if screen is None:
+            self.notify("No chart can be drawn until the worksheet's problems are corrected.",
+                        severity="warning")
+            return
+        self.push_screen(screen)
+
+    def action_profile(self) -> None:
+        """Open the flight profile from lift-off to ejection."""
+        from .figures import ProfileScreen
+
+        if not self.solution.ok:
+            self.notify("The flight profile needs a worksheet without problems: "
+                        + self.solution.first_problem(), severity="warning")
+            return
+        self.push_screen(ProfileScreen(self.solution))
+
+    def action_studies(self, key: str | None = None) -> None:
+        """Open the experiments and trade studies (a menu, or study ``key``)."""
+        from .studies import open_study
+
+        open_study(self, self.worksheet, self.base_dir, key=key, on_change=self.mark_modified)
 
     def unsaveable(self) -> str | None:
         """Why the worksheet cannot be written as it stands (None: it can)."""

@@ -1,0 +1,50 @@
+"""The figures, the flight profile and the studies open from the work area with one key."""
+
+from tr10tui.app import make_app
+from tr10tui.app.figures import FigureScreen, ProfileScreen
+from tr10tui.app.studies import StudiesMenu
+from tr10tui.worksheet import sample_problem
+
+
+async def test_f7_f8_f9_open_figure_profile_and_studies():
+    app = make_app(worksheet=sample_problem())
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        await pilot.press("f7")
+        await pilot.pause()
+        assert isinstance(app.screen, FigureScreen)
+        await pilot.press("escape")
+        await pilot.pause()
+        await pilot.press("f8")
+        await pilot.pause()
+        assert isinstance(app.screen, ProfileScreen)
+        await pilot.press("escape")
+        await pilot.pause()
+        await pilot.press("f9")
+        await pilot.pause()
+        assert isinstance(app.screen, StudiesMenu)
+        await pilot.press("escape")
+        await pilot.pause()
+        assert app.screen is app.screen_stack[0]
+
+
+async def test_f7_opens_the_chart_of_the_focused_step():
+    app = make_app(worksheet=sample_problem())
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        app.query_one("#cd").focus()  # step 2: C_D, read off Figure 2
+        await pilot.press("f7")
+        await pilot.pause()
+        assert isinstance(app.screen, FigureScreen)
+        assert "Figure 2" in app.screen.query_one("#figure-title").render().plain
+
+
+async def test_profile_refused_in_words_while_the_worksheet_has_problems():
+    app = make_app(worksheet=sample_problem().copy(empty_weight_oz=-1.0))
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        await pilot.press("f8")
+        await pilot.pause()
+        assert app.screen is app.screen_stack[0]
+        assert any("needs a worksheet without problems" in str(n.message)
+                   for n in app._notifications)
