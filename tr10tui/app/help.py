@@ -48,6 +48,9 @@ reading precision. Show gives that one answer; later answers stay hidden.
 | F4 | units: the report's (oz, in, ft) or metric (g, mm, m) |
 | F5 | practice mode on / off |
 | F6 | light / dark theme |
+| F7 | the report's figure for the step you are in, with this rocket's reading |
+| F8 | the flight profile: altitude, velocity, acceleration, drag against time |
+| F9 | the experiments of Appendix II and the trade studies |
 | Ctrl+P | command palette: actions and the report's examples |
 | F1 | this help |
 | Ctrl+Q | quit |

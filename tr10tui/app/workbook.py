@@ -66,8 +66,8 @@ class WorkbookApp(App[int]):
         Binding("f1", "help", "Help"),
         Binding("f6", "toggle_theme", "Light/dark", show=False),
         Binding("f7", "figure", "Figure"),
-        Binding("f8", "profile", "Profile"),
-        Binding("f9", "studies", "Studies"),
+        Binding("f8", "profile", "Profile", show=False),
+        Binding("f9", "studies", "Studies", show=False),
         Binding("ctrl+q", "quit", "Quit", priority=True),
     ]
 
