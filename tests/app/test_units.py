@@ -33,7 +33,9 @@ def test_conversions_round_trip(report, unit, metric, label):
 
 def test_quantities_carry_the_reports_precision():
     assert units.quantity(549.5, "ft", 0, "report") == "550 ft"
-    assert units.quantity(549.5, "ft", 0, "metric") == "167.5 m"
+    # Rounded as the report prints it (550 ft), then converted: as the lines are.
+    assert units.quantity(549.5, "ft", 0, "metric") == "167.6 m"
+    assert units.quantity(330.28, "ft", 0, "metric") == units.convert_text("330 ft", "metric")
     assert units.quantity(1.0, "oz", 2, "metric") == "28.3 g"
     assert units.quantity(0.110, "oz", 3, "metric") == "3.12 g"
     assert units.quantity(math.nan, "ft", 0, "metric") == "— m"

@@ -247,7 +247,7 @@ async def test_the_units_switch_shows_and_takes_metric_and_stores_report_units()
         await pilot.pause()
         assert app.unit_system == "metric"
         assert app.query_one("#empty-weight").value == "12.19"  # 0.43 oz
-        assert "Apogee 167.5 m" in summary(app)  # 549.5 ft
+        assert "Apogee 167.6 m" in summary(app)  # 549.5 ft, shown as 550 ft = 167.6 m
         assert "12.2 g" in step_text(app, "1")
         assert "g/cm²" in results(app, "3")
         # Typing grams stores ounces.

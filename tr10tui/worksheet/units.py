@@ -106,9 +106,17 @@ def decimals(unit: str, report_decimals: int, system: str) -> int:
 
 
 def quantity(value: float, unit: str, report_decimals: int, system: str) -> str:
-    """'1.00 oz' in the report's units, '28.3 g' in metric; '—' for a non-finite value."""
-    shown = to_display(value, unit, system)
+    """'1.00 oz' in the report's units, '28.3 g' in metric; '—' for a non-finite value.
+
+    In metric the value is first rounded as the report prints it, then
+    converted, exactly as :func:`convert_text` converts the work area's lines:
+    a result then always agrees with the line above it (330 ft → 100.6 m on
+    both, not 100.7 m from 330.28 ft).
+    """
     places = decimals(unit, report_decimals, system)
+    if check_system(system) == METRIC and unit in CONVERSIONS and math.isfinite(value):
+        value = float(fmt.number(value, report_decimals))
+    shown = to_display(value, unit, system)
     return fmt.quantity(shown, unit_label(unit, system), places)
 
 
