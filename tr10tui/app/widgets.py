@@ -1,6 +1,7 @@
 """The work area's widgets: entry fields, a stage's motor, a numbered step, the summary."""
 
 from functools import cache
+from pathlib import Path
 
 from rich.text import Text
 from textual.containers import Horizontal, Vertical
@@ -134,11 +135,53 @@ def _catalogue_designations() -> tuple[tuple[str, str], ...]:
     return tuple(out)
 
 
+#: A picker value that names a motor in a .eng file: "file:<path>::<designation>".
+FILE_PREFIX = "file:"
+
+
+def file_value(path: str, motor: str) -> str:
+    return f"{FILE_PREFIX}{path}::{motor}"
+
+
+def parse_file_value(value: str | None) -> tuple[str, str | None] | None:
+    """(path, designation) of a motor-file picker value, or None for a catalogue one."""
+    if not value or not value.startswith(FILE_PREFIX):
+        return None
+    path, _, motor = value[len(FILE_PREFIX):].rpartition("::")
+    return path, motor or None
+
+
+def stage_select_value(stage: Stage) -> str | None:
+    """What a stage's motor picker shows: its catalogue designation or its motor file."""
+    return file_value(stage.motor_file, stage.motor or "") if stage.motor_file else stage.motor
+
+
+@cache
+def user_motors() -> tuple[tuple[tuple[str, str], ...], tuple[str, ...]]:
+    """The .eng motors of the user's motor folder, scanned once: (options, problems in words)."""
+    from ..catalog.user_motors import scan_user_motors
+
+    found, problems = scan_user_motors()
+    options = []
+    for path, motor in found:
+        head, sep, tail = motor.designation.rpartition("-")
+        base = head if sep and tail.isdigit() else motor.designation
+        for delay in motor.delays or (None,):
+            name = base if delay is None else f"{base}-{delay}"
+            options.append((f"{name} ({path.name})", file_value(str(path), name)))
+    return tuple(options), tuple(problems)
+
+
 def motor_options(current: str | None) -> list[tuple[Text, str]]:
-    """Every designation of the catalogue ("(not made)": no longer available), and ``current``."""
-    options = [(_prompt(label), value) for label, value in _catalogue_designations()]
+    """Every designation of the catalogue ("(not made)": no longer available), the user's
+    own .eng motors, and ``current``."""
+    listed = _catalogue_designations() + user_motors()[0]
+    options = [(_prompt(label), value) for label, value in listed]
     if current and current not in {v for _, v in options}:
-        options.append((_prompt(f"{current} (not in the catalogue)"), current))
+        picked = parse_file_value(current)
+        label = (f"{picked[1] or 'motor'} ({Path(picked[0]).name})" if picked
+                 else f"{current} (not in the catalogue)")
+        options.append((_prompt(label), current))
     return options
 
 
@@ -226,7 +269,7 @@ class StageEditor(Vertical):
                 role += "; the top stage: its delay ejects the parachute"
             yield Static(f"Stage {k} — {role}", classes="stage-heading")
         yield Field("Motor" if n == 1 else f"Stage {k} motor",
-                    MotorSelect(k, st.motor, id=f"stage-{k}-motor"),
+                    MotorSelect(k, stage_select_value(st), id=f"stage-{k}-motor"),
                     path=fields.stage_path(k, "motor"), hint=motor_hint(st))
         yield self._number("count", "Motors in the cluster", "", f"stage-{k}-count")
         if k < n or st.airframe_oz is not None:

@@ -38,7 +38,10 @@ from .widgets import (
     catalogue_value,
     motor_hint,
     override_hint,
+    parse_file_value,
+    stage_select_value,
     tube_options,
+    user_motors,
 )
 
 #: Actions that open a dialog; not offered while another dialog is open.
@@ -135,6 +138,8 @@ class WorkbookApp(App[int]):
         return [StageEditor(k, n, st, self.unit_system) for k, st in enumerate(self.worksheet.stages, start=1)]
 
     def on_mount(self) -> None:
+        for problem in user_motors()[1]:  # a bad file in the motor folder: say so, carry on
+            self.notify(problem, title="Motor folder", severity="warning", timeout=10)
         self._fill_tube_placeholder()
         self._show_solution()
         self._update_title()
@@ -292,7 +297,17 @@ class WorkbookApp(App[int]):
             return
         st = self.worksheet.stages[select.stage - 1]
         value = None if event.value is Select.NULL else str(event.value)
-        if value == st.motor:
+        if value == stage_select_value(st):
+            return
+        picked_file = parse_file_value(value)
+        if picked_file is not None:
+            # A motor from the user's .eng folder: the file's curve replaces the catalogue.
+            st.motor_file, st.motor = picked_file
+            st.delay_s = None
+            for attr, _ in fields.OVERRIDES:
+                setattr(st, attr, None)
+            self._refill_stage(select.stage)
+            self._edited()
             return
         old, new = catalogue_motor(st.motor), catalogue_motor(value)
         st.motor = value
