@@ -1,16 +1,20 @@
 """Benchmarks of the workbook (not timed tests; not collected by default).
 
 Run:  python tests/benchmarks/bench_app.py [--runs N]
-  or: pytest tests/benchmarks/bench_app.py -s
+  or: pytest tests/benchmarks/bench_app.py -s -o addopts=""   (pyproject ignores tests/benchmarks)
 
 1. Cold start to the first complete frame, as a ratio against a bare Textual
    app that shows one Static, measured in the same run: each start is a fresh
    interpreter (imports included), headless, exiting right after the first
    refresh; bare and workbook starts alternate and the medians are compared.
    Goal: ratio ≤ 1.5.
-2. Keystroke to updated apogee, in a pilot run: the time from a key press in
-   the empty-weight field until the summary shows the new apogee.  Goal: a
-   median under 16 ms.
+2. Keystroke to updated apogee, in a pilot run (App.run_test): a Key event is
+   posted to the app as the terminal driver posts it, for a key in the
+   empty-weight field; timed until the summary holds the new apogee, and until
+   the first frame with it is displayed (Textual paints at most 60 frames a
+   second).  pilot.press() is timed too, but it waits for the app to go idle
+   after each key, so it measures the pilot more than the app.  Goal: a median
+   under 16 ms.
 """
 
 import asyncio
