@@ -186,3 +186,13 @@ def test_json_problem_free_keys(capsys):
                 "w_i_oz", "beta_t", "a", "altitude_gain_ft", "burnout_velocity_fps"):
         assert key in data["stages"][0]
     assert data["stages"][0]["count"] == 3
+
+
+@pytest.mark.parametrize("override", [{"thrust_oz": 0.0}, {"burn_s": -1.0}, {"thrust_oz": "x"}])
+def test_a_bad_override_blocks_the_flight_steps_instead_of_using_the_catalogue(override):
+    sol = solve(sample_problem().copy(stages=[Stage("A8-3", **override)]))
+    assert not sol.ok
+    assert sol.step("1").blocked is None  # the weights do not depend on it
+    for number in ("3", "4", "5", "6", "7", "8"):
+        assert sol.step(number).blocked, number
+        assert not sol.step(number).results

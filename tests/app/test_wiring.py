@@ -48,3 +48,22 @@ async def test_profile_refused_in_words_while_the_worksheet_has_problems():
         assert app.screen is app.screen_stack[0]
         assert any("needs a worksheet without problems" in str(n.message)
                    for n in app._notifications)
+
+
+async def test_tab_reaches_the_chart_steps_and_f7_opens_their_figures():
+    app = make_app(worksheet=sample_problem())
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        for step, figure in (("step-4", "Figure 5A"), ("step-6", "Figure 11A"),
+                             ("step-8", "Figure 11B")):
+            app.query_one(f"#{step}").focus()
+            await pilot.press("f7")
+            await pilot.pause()
+            assert isinstance(app.screen, FigureScreen)
+            assert figure in app.screen.query_one("#figure-title").render().plain
+            await pilot.press("escape")
+            await pilot.pause()
+        # Keyboard alone: Tab from the last field of step 3 lands on step 4.
+        app.query_one("#site-temperature").focus()
+        await pilot.press("tab")
+        assert app.focused.id == "step-4"

@@ -381,10 +381,14 @@ class StepView(Vertical):
     StepView > Static { height: auto; }
     StepView > .step-inputs { height: auto; }
     StepView > .step-practice { height: auto; }
+    StepView:focus { background: $boost; }
     """
 
     def __init__(self, number: str, *inputs, id: str | None = None):
         super().__init__(id=id or "step-" + number.replace(".", "-"), classes="step")
+        # A step with no inputs of its own (4-8) still takes the focus, so that
+        # Tab reaches it and F7 opens the figure it reads.
+        self.can_focus = not inputs
         self.number = number
         self.inputs = inputs
         self.practice_keys: tuple = ()

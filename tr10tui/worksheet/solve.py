@@ -551,7 +551,10 @@ def solve(ws: Worksheet, base_dir: str | Path | None = None) -> Solution:
     standard = v["alt"] == STANDARD_ALTITUDE_FT and v["temp"] == STANDARD_TEMPERATURE_F
 
     # Steps 3, 4 and the upper stages ----------------------------------------
-    can_fly = ignition is not None and cda is not None and sigma is not None
+    # A bad thrust or burn-time override blocks the flight: the catalogue's figure
+    # must not stand in silently for the value the user typed.
+    can_fly = (ignition is not None and cda is not None and sigma is not None
+               and blocked(_FLIGHT) is None)
     stage_results = []
     if can_fly:
         stage_results = _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep)
