@@ -60,3 +60,14 @@ def test_motors_and_solve_listed_in_help(capsys):
     assert caught.value.code == 0
     out = capsys.readouterr().out
     assert "solve" in out and "motors" in out
+
+
+@pytest.mark.parametrize("args", [["solve", str(WORKSHEETS / "scrambler.toml"), "--bogus"],
+                                  ["profile", str(WORKSHEETS / "scrambler.toml"), "--step"]])
+def test_usage_mistakes_are_one_line_too(args, capsys):
+    with pytest.raises(SystemExit) as caught:
+        main(args)
+    assert caught.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith(f"tr10tui {args[0]}: ")
+    assert "--help" in err

@@ -88,7 +88,7 @@ def test_sample_problem_text_matches_the_report_page():
     # "The A8-5 engine ... should be used rather than the A8-3".
     assert sol.verdict.kind == "before"
     assert sol.verdict.recommended_designation == "A8-5"
-    assert "A8-5 should be used rather than the A8-3" in sol.verdict.message
+    assert "A8-5 (no longer made) should be used rather than the A8-3" in sol.verdict.message
 
 
 def test_astron_alpha_steps_as_printed():

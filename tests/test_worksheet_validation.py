@@ -196,3 +196,17 @@ def test_a_bad_override_blocks_the_flight_steps_instead_of_using_the_catalogue(o
     for number in ("3", "4", "5", "6", "7", "8"):
         assert sol.step(number).blocked, number
         assert not sol.step(number).results
+
+
+def test_a_typed_cda_far_from_the_body_is_pointed_out():
+    # The sample problem's typed 0.33 in² on a BT-55: 0.75 × π × 1.325²/4 = 1.034 in².
+    sol = solve(sample_problem().copy(body_tube="BT-55", diameter_in=None))
+    assert sol.ok
+    assert any("far from the 1.034 in²" in w for w in sol.warnings)
+    assert not any("far from" in w for w in solve(sample_problem()).warnings)
+
+
+def test_a_recommended_delay_that_is_no_longer_made_says_so():
+    sol = solve(sample_problem())
+    assert sol.verdict.recommended_designation == "A8-5"
+    assert "A8-5 (no longer made)" in sol.verdict.message

@@ -18,9 +18,16 @@ def _fail(message: str) -> int:
     return 2
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage mistake is one line (and exit status 2), like every other error."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
+
+
 def _app_parser(commands) -> argparse.ArgumentParser:
     listing = "\n".join(f"  {name:<16}{mod.HELP}" for name, mod in commands.items())
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog=PROG,
         description="Estes TR-10 altitude prediction workbook.",
         epilog=f"commands (tr10tui COMMAND --help for each):\n{listing}",
@@ -46,7 +53,7 @@ def main(argv=None) -> int:
     try:
         if argv and argv[0] in commands:
             module = commands[argv[0]]
-            parser = argparse.ArgumentParser(prog=f"{PROG} {module.NAME}", description=module.HELP)
+            parser = _Parser(prog=f"{PROG} {module.NAME}", description=module.HELP)
             module.add_arguments(parser)
             args = parser.parse_args(argv[1:])
             return module.run(args)

@@ -556,6 +556,7 @@ def solve(ws: Worksheet, base_dir: str | Path | None = None) -> Solution:
     can_fly = (ignition is not None and cda is not None and sigma is not None
                and blocked(_FLIGHT) is None)
     stage_results = []
+    sol.warnings.extend(n for n in s2.notes if n.startswith("the typed C_DA"))
     if can_fly:
         stage_results = _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep)
     else:
@@ -607,7 +608,7 @@ def _fill_step1(s1: Step, ws: Worksheet, v, ignition, rep) -> None:
     n = len(motors)
     tube = v["tube"]
     if v["diameter"] is not None:
-        label = f"{tube.name} − " if tube is not None else ""
+        label = f"{tube.name}, " if tube is not None else ""
         s1.lines.append(f"Body diameter = {label}{fmt.given(v['diameter'])} in.")
     s1.lines.append(f"Rocket empty weight = {fmt.given(v['empty'])} oz.")
     for k, (m, c) in enumerate(zip(motors, counts, strict=True), start=1):
@@ -653,6 +654,10 @@ def _fill_step2(s2: Step, v, rep) -> float:
             s2.notes.append(
                 f"C_D × πd²/4 = {fmt.given(v['cd'])} × π × ({fmt.given(d)} in.)²/4 = "
                 f"{fmt.quantity(computed, 'in²', 3)}; the typed C_DA is used")
+            if abs(cda - computed) > 0.25 * computed:
+                s2.notes.append(
+                    f"the typed C_DA {fmt.given(cda)} in² is far from the {fmt.quantity(computed, 'in²', 3)} "
+                    "this body and C_D give: clear C_DA to use the body's")
     else:
         cda = v["cd"] * math.pi * d * d / 4.0
         s2.lines.append(f"C_DA = {fmt.given(v['cd'])} × π × ({fmt.given(d)} in.)²/4")
@@ -698,7 +703,8 @@ def _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep):
             top = f"{fmt.number(w, 2)} oz. − ½({fmt.number(m.propellant_oz, 3)} oz.)"
         else:
             s3.formula = "Thrusting β = (W_actual − N(½W_p)) / C_DA" + ("" if standard else " K")
-            top = f"{fmt.number(w, 2)} oz. − {c}({fmt.number(m.propellant_oz, 3)} oz./2)"
+            top = (f"{fmt.number(w, 2)} oz. − " + (f"{c}({fmt.number(m.propellant_oz, 3)} oz./2)" if c > 1
+                   else f"½({fmt.number(m.propellant_oz, 3)} oz.)"))
         below = f"{fmt.quantity(cda, 'in²', _cda_decimals(v))}" + ("" if standard else f" × {sigma:.3f}")
         s3.lines += [f"= ({top}) / {below}", f"= {fmt.quantity(w_thrust, 'oz3')} / {below}",
                      f"= {fmt.quantity(beta_t, 'oz/in²')}"]
@@ -789,8 +795,13 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None
         s5.formula = "Coasting β = (W_I − W_p) / C_DA" + ("" if standard else " K")
         top_text = f"{fmt.number(w_top, 2)} oz. − {fmt.number(top.propellant_oz, 3)} oz."
     else:
-        s5.formula = "Coasting β = (W_actual − N(W_p)) / C_DA" + ("" if standard else " K")
-        top_text = f"{fmt.number(w_top, 2)} oz. − {c}({fmt.number(top.propellant_oz, 3)} oz.)"
+        weight_name = "W_actual" if n == 1 else f"W_{n}"
+        count_text = f"{c}({fmt.number(top.propellant_oz, 3)} oz.)" if c > 1 else f"{fmt.number(top.propellant_oz, 3)} oz."
+        s5.formula = (f"Coasting β = ({weight_name} − N(W_p)) / C_DA" if c > 1 else
+                      f"Coasting β = ({weight_name} − W_p) / C_DA") + ("" if standard else " K")
+        if n > 1:
+            s5.formula += f"   ({weight_name}: the top stage at its ignition)"
+        top_text = f"{fmt.number(w_top, 2)} oz. − {count_text}"
         if n > 1:
             s5.notes.append("the top stage's weight with its propellant burnt; the boosters have dropped")
     below = f"{fmt.quantity(cda, 'in²', _cda_decimals(v))}" + ("" if standard else f" × {sigma:.3f}")
@@ -853,20 +864,23 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
     best = min(made, key=lambda d: (abs(d - t_c), -d)) if made else None
     family = top.designation.rsplit("-", 1)[0]
     best_name = None if best is None else f"{family}-{best}{_suffix(top.designation)}"
+    best_text = best_name  # the name in the verdict's words, marked when it is no longer made
+    if best_name and (top.discontinued or _discontinued_delay(top, best)):
+        best_text += " (no longer made)"
     if delay == 0:
         kind = "at-burnout"
         headline = "EJECTS AT BURNOUT"
         msg = (f"The {top.designation} has no delay (a booster motor): the parachute would deploy at "
                f"burnout, {s_b:.0f} ft up at {v_b:.0f} ft/s, {t_c:.1f} s before apogee.")
         if best_name:
-            msg += f" Use the {best_name} instead."
+            msg += f" Use the {best_text} instead."
     elif eject_alt <= 0:
         kind = "lands"
         headline = "LANDS BEFORE EJECTION"
         msg = (f"A {delay:.0f} s delay is {delay - t_c:.1f} s past apogee: the rocket would reach the "
                f"ground before ejection.")
         if best_name:
-            msg += f" Use the {best_name}."
+            msg += f" Use the {best_text}."
     elif delay < t_c - NEAR_APOGEE_S:
         kind = "before"
         headline = "EJECTS BEFORE APOGEE"
@@ -874,14 +888,14 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
                f"{eject_alt:.0f} ft while still climbing at {v_eject:.0f} ft/s: the rocket will not reach "
                f"its maximum altitude.")
         if best is not None and best > delay:
-            msg += f" The {best_name} should be used rather than the {top.designation}."
+            msg += f" The {best_text} should be used rather than the {top.designation}."
     elif delay > t_c + NEAR_APOGEE_S:
         kind = "after"
         headline = "EJECTS AFTER APOGEE"
         msg = (f"With the {top.designation} the ejection comes {delay - t_c:.1f} s after apogee, "
                f"{apogee - eject_alt:.0f} ft below it at {eject_alt:.0f} ft, falling at {-v_eject:.0f} ft/s.")
         if best is not None and best < delay:
-            msg += f" The {best_name} would eject closer to apogee."
+            msg += f" The {best_text} would eject closer to apogee."
         else:
             msg += " A short descent before ejection limits drift, as the report notes for the Cherokee-D."
     else:
@@ -890,8 +904,8 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
         when = "before" if delay < t_c else "after"
         msg = (f"The {top.designation} ejects {abs(delay - t_c):.1f} s {when} apogee, at "
                f"{eject_alt:.0f} ft: a good choice of delay.")
-    if top.discontinued or (best_name and best_name != top.designation and _discontinued_delay(top, best)):
-        msg += " (Some of these motors are no longer made.)"
+    if top.discontinued or _discontinued_delay(top, delay):
+        msg += f" The {top.designation} is no longer made."
     return Verdict(kind, headline, msg, delay, t_c, None if best is None else float(best), best_name,
                    eject_alt, v_eject)
 
