@@ -67,3 +67,15 @@ async def test_tab_reaches_the_chart_steps_and_f7_opens_their_figures():
         app.query_one("#site-temperature").focus()
         await pilot.press("tab")
         assert app.focused.id == "step-4"
+
+
+async def test_the_studies_menu_takes_the_keyboard_at_once():
+    app = make_app(worksheet=sample_problem())
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        await pilot.press("f9")
+        await pilot.pause()
+        assert isinstance(app.screen, StudiesMenu)
+        await pilot.press("down", "enter")  # the second entry: Experiment 2
+        await pilot.pause()
+        assert type(app.screen).__name__ == "MeasureCdScreen"

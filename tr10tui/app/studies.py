@@ -955,6 +955,9 @@ class StudiesMenu(ModalScreen[str | None]):
                                for key, title, help_, _cls in STUDIES), id="studies-list")
             yield Footer()
 
+    def on_mount(self) -> None:
+        self.query_one("#studies-list", OptionList).focus()  # arrows and Enter work at once
+
     @on(OptionList.OptionSelected, "#studies-list")
     def _chosen(self, event: OptionList.OptionSelected) -> None:
         self.dismiss(event.option.id)
