@@ -79,3 +79,26 @@ async def test_the_studies_menu_takes_the_keyboard_at_once():
         await pilot.press("down", "enter")  # the second entry: Experiment 2
         await pilot.pause()
         assert type(app.screen).__name__ == "MeasureCdScreen"
+
+
+async def test_saving_an_edited_example_leaves_out_the_reports_readings(tmp_path):
+    from tr10tui.worksheet import load, save
+
+    original = tmp_path / "example.toml"
+    save(sample_problem(), original)
+    app = make_app(original)
+    async with app.run_test(size=(100, 32)) as pilot:
+        await pilot.pause()
+        app.query_one("#title").value = "Renamed"  # the rocket itself is unchanged
+        await pilot.pause()
+        await pilot.press("ctrl+s")  # opened from a file: saves there without asking
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+        assert load(original).report["apogee_ft"] == 571
+        app.query_one("#empty-weight").value = "0.9"  # now it is another rocket
+        await pilot.pause()
+        await pilot.press("ctrl+s")
+        await app.workers.wait_for_complete()
+        await pilot.pause()
+    assert load(original).report == {}
+    assert load(original).empty_weight_oz == 0.9

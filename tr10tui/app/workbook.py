@@ -569,6 +569,12 @@ class WorkbookApp(App[int]):
                     [("Replace", "replace", "error"), ("Cancel", "cancel", "default")]))
                 if choice != "replace":
                     return False
+        if self.worksheet.report and _inputs(self.worksheet) != self._loaded_inputs:
+            # The report's chart readings belong to the rocket as it was opened; once
+            # its inputs have changed they would mislead whoever opens the file next.
+            self.worksheet.report = {}
+            self.notify("The report's readings no longer fit this rocket and were left out.",
+                        timeout=4)
         try:
             io.save(self.worksheet, path, io.results_table(solve(self.worksheet, path.parent)))
         except WorksheetFileError as err:
