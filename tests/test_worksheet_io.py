@@ -172,3 +172,14 @@ def test_save_refused_by_permissions_says_so(tmp_path, monkeypatch):
     monkeypatch.setattr(wsio.tempfile, "mkstemp", refuse)
     with pytest.raises(WorksheetFileError, match="not writable"):
         save(sample_problem(), tmp_path / "x.toml")
+
+
+def test_arrays_of_tables_are_written_as_such():
+    ws = load(WORKSHEETS / "two-stage.toml")
+    ws.extra["flights"] = [{"apogee_ft": 2100.0, "note": "windy"}, {"time_s": 8.9}]
+    text = dumps(ws)
+    assert text.count("[[stage]]\n") == 2 and text.count("[[flights]]\n") == 2
+    assert "stage = [" not in text
+    back = loads(text)
+    assert back == ws
+    assert dumps(back) == text

@@ -239,8 +239,25 @@ def to_data(ws: Worksheet, results: dict | None = None) -> dict:
 
 
 def dumps(ws: Worksheet, results: dict | None = None) -> str:
-    """The canonical TOML text of a worksheet (and, for people, its results)."""
-    return tomli_w.dumps(to_data(ws, results))
+    """The canonical TOML text of a worksheet (and, for people, its results).
+
+    Arrays of tables (``[[stage]]``, ``[[flights]]``) are written as such, as the
+    README shows them, rather than as the inline arrays ``tomli_w`` picks for
+    short tables.
+    """
+    data = to_data(ws, results)
+    plain = {k: v for k, v in data.items() if not isinstance(v, (dict, list))}
+    parts = [tomli_w.dumps(plain)]
+    for key, value in data.items():
+        if key in plain:
+            continue
+        if value and isinstance(value, list) and all(
+                isinstance(item, dict) and not any(isinstance(x, (dict, list)) for x in item.values())
+                for item in value):
+            parts += [f"[[{key}]]\n" + tomli_w.dumps(item) for item in value]
+        else:
+            parts.append(tomli_w.dumps({key: value}))
+    return "\n".join(part.rstrip("\n") + "\n" for part in parts)
 
 
 def results_table(solution) -> dict:
