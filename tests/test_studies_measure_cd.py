@@ -5,10 +5,10 @@ A rocket with a known C_D is flown by the independent integrator
 which must give the C_D back.
 """
 
-import json
 import statistics
 
 import pytest
+from clihelp import run_error, run_json
 from studyhelp import A8, BT20_AREA, C6, G, oracle_single, sigma, write_worksheet
 
 from tr10tui.cli import main
@@ -27,16 +27,6 @@ EMPTY = 0.43
 W_A8 = EMPTY + A8["weight"]
 
 
-def run_json(capsys, *args):
-    assert main([*map(str, args), "--json"]) == 0
-    return json.loads(capsys.readouterr().out)
-
-
-def run_error(capsys, *args) -> str:
-    assert main(list(map(str, args))) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err
-    return err
 
 
 @pytest.mark.parametrize("true_cd", [0.35, 0.62, 0.9, 1.4])

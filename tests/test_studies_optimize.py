@@ -5,11 +5,11 @@ of the closed forms written out in tests/studyhelp.py; the launch-rod speed
 against the oracle's flight bisected for the moment it has climbed the rod.
 """
 
-import json
 import math
 
 import numpy as np
 import pytest
+from clihelp import run_error, run_json
 from studyhelp import (
     A8,
     BT20_AREA,
@@ -33,16 +33,6 @@ from tr10tui.studies.optimize import rod_exit_speed
 BT60_AREA = math.pi * 1.637**2 / 4
 
 
-def run_json(capsys, *args):
-    assert main([*map(str, args), "--json"]) == 0
-    return json.loads(capsys.readouterr().out)
-
-
-def run_error(capsys, *args) -> str:
-    assert main(list(map(str, args))) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err
-    return err
 
 
 # --------------------------------------------------------------------------- optimum weight

@@ -1,10 +1,10 @@
 """Trade studies: ``tr10tui sweep`` and the vectorized stack flight behind every study."""
 
-import json
 import math
 
 import numpy as np
 import pytest
+from clihelp import run_error, run_json
 from studyhelp import (
     A8,
     BT20_AREA,
@@ -25,16 +25,6 @@ from tr10tui.worksheet import Stage, Worksheet, load, solve
 EMPTY = 0.43
 
 
-def run_json(capsys, *args):
-    assert main([*map(str, args), "--json"]) == 0
-    return json.loads(capsys.readouterr().out)
-
-
-def run_error(capsys, *args) -> str:
-    assert main(list(map(str, args))) == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "Traceback" not in err
-    return err
 
 
 @pytest.fixture
