@@ -46,3 +46,19 @@ async def test_a_downloaded_curve_can_be_picked_and_flies(motor_folder):
         assert sol.stages[0].propellant_oz == pytest.approx(10.8 / 28.349523125)
         assert sol.verdict.delay_s == 5
         assert app.modified
+
+
+async def test_a_thrust_curve_rocket_shows_the_curve_flight_beside_the_apogee():
+    from tr10tui.worksheet import Stage
+    from tr10tui.worksheet.curves import thrust_curve_flight
+
+    ws = sample_problem().copy(stages=[Stage(motor="C6-5", motor_file=str(DATA / "Estes_C6_1.eng"))])
+    app = make_app(worksheet=ws)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await pilot.pause()
+        assert app.solution.ok, app.solution.problems
+        curve = thrust_curve_flight(app.solution, app.base_dir)
+        note = next(n for n in app.solution.step("7").notes if n.startswith("With the real thrust curve"))
+        assert f"apogee {curve['apogee_ft']:.0f} ft" in note
+        # The closed form and the curve agree within the few percent issue 7 expects.
+        assert abs(curve["difference_percent"]) < 2.0

@@ -162,7 +162,15 @@ class WorkbookApp(App[int]):
         ws = self.worksheet
         if ws.report and _inputs(ws) != self._loaded_inputs:
             ws = ws.copy(report={})
-        return solve(ws, self.base_dir)
+        sol = solve(ws, self.base_dir)
+        if sol.ok and all(st.motor_file for st in ws.stages):
+            # Every stage flies a real curve: show what TR-10's assumptions cost, beside step 7.
+            from ..worksheet.curves import summary_line, thrust_curve_flight
+
+            line = summary_line(thrust_curve_flight(sol, self.base_dir))
+            if line:
+                sol.step("7").notes.append(line)
+        return sol
 
     def _all_fields(self) -> list[Field]:
         if self._fields is None:
