@@ -183,7 +183,10 @@ def test_bad_motor_files_are_problems_naming_the_field(name, field, words):
     sol = solved(name)
     assert [p.field for p in sol.problems] == [field]
     assert words in sol.problems[0].message
-    assert sol.step("7").blocked
+    assert sol.step("8").blocked
+    # A problem with the delay alone blocks only the delay check (step 8).
+    delay_only = all(p.group == "delay" for p in sol.problems)
+    assert bool(sol.step("7").blocked) != delay_only
     if field == "stage[1].delay_s":  # the motor itself is fine: steps 1-4 are filled in
         assert not sol.step("1").blocked and not sol.step("4").blocked
 

@@ -219,9 +219,15 @@ def test_stage_from_rest_with_thrust_below_weight_raises(a):
         phys.stage(3.0, a, 1.0, 0.0)
 
 
-@pytest.mark.parametrize("a", [0.0, -0.01, -3.0, math.nan])
+@pytest.mark.parametrize("a", [0.0, -0.01, -3.0])
 def test_burnout_without_lift_off_raises(a):
     with pytest.raises(ValueError, match="does not lift off"):
+        phys.burnout(3.0, a, 0.5)
+
+
+@pytest.mark.parametrize("a", [math.nan, math.inf])
+def test_burnout_with_a_non_finite_acceleration_says_so(a):
+    with pytest.raises(ValueError, match="finite"):
         phys.burnout(3.0, a, 0.5)
 
 

@@ -210,3 +210,24 @@ def test_a_recommended_delay_that_is_no_longer_made_says_so():
     sol = solve(sample_problem())
     assert sol.verdict.recommended_designation == "A8-5"
     assert "A8-5 (no longer made)" in sol.verdict.message
+
+
+def test_delay_s_with_a_catalogue_motor_is_checked_not_ignored():
+    # The A8-3 has a 3 s delay: delay_s = 5 contradicts it and is said so.
+    sol = solve(sample_problem().copy(stages=[Stage("A8-3", delay_s=5.0)]))
+    assert "has a 3 s delay, not 5" in sol.problem_for("stage[1].delay_s").message
+    # A delay problem blocks the delay check only: the coast and apogee are still worked out.
+    assert sol.step("7").blocked is None
+    assert sol.step("7").result("apogee_ft").value == pytest.approx(549.5, abs=0.1)  # physics.md
+    assert sol.step("8").blocked
+    # The same delay agrees; a bare "A8" takes its delay from delay_s.
+    assert solve(sample_problem().copy(stages=[Stage("A8-3", delay_s=3.0)])).ok
+    bare = solve(sample_problem().copy(stages=[Stage("A8", delay_s=5.0)]))
+    assert bare.ok and bare.verdict.delay_s == 5
+
+
+def test_the_lands_verdict_never_recommends_the_motor_already_fitted():
+    ws = Worksheet(title="parachute", diameter_in=3.938, empty_weight_oz=0.3, cd=1.2,
+                   stages=[Stage("1/4A3-3T")])
+    msg = solve(ws).verdict.message
+    assert "Use the 1/4A3-3T" not in msg

@@ -78,6 +78,8 @@ def burnout(beta_t, a, burn_s):
     beta_t, a, t = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (beta_t, a, burn_s)))
     _check_beta(beta_t, "thrusting beta")
     if a.size and not (a.min() > 0 and a.max() < np.inf):
+        if not np.all(np.isfinite(a)):  # NaN compares false: say what is wrong with it
+            raise ValueError("drag-free acceleration a must be a finite number of g's")
         raise ValueError(
             "the rocket does not lift off: thrust must exceed weight (drag-free acceleration a > 0)"
         )

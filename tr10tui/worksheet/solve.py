@@ -268,11 +268,27 @@ def _resolve_motor(ck: _Checker, stage: Stage, k: int, n: int, base_dir) -> Moto
         ck.add(f"{where}.motor", f"{prefix}choose a motor (for example A8-3)", "motor")
         return None
     else:
+        text = str(stage.motor).strip()
+        typed_delay = ck.number(stage.delay_s, f"{where}.delay_s", f"{prefix}ejection delay",
+                                "seconds", "delay", required=False, allow_zero=True)
         try:
-            motor, delay = resolve_designation(str(stage.motor))
+            motor, delay = resolve_designation(text)
         except (Tr10Error, ValueError) as err:
-            ck.add(f"{where}.motor", f"{prefix}{err}", "motor")
-            return None
+            # "A8" with delay_s = 3 names the A8-3.
+            whole = typed_delay is not None and typed_delay == int(typed_delay)
+            try:
+                if not whole or "-" in text:
+                    raise err
+                motor, delay = resolve_designation(f"{text}-{int(typed_delay)}")
+            except (Tr10Error, ValueError) as err2:
+                ck.add(f"{where}.motor", f"{prefix}{err2}", "motor")
+                return None
+        if typed_delay is not None and typed_delay != delay:
+            ck.add(f"{where}.delay_s",
+                   f"{prefix}the {_designation(motor, delay)} has a {delay} s delay, not "
+                   f"{fmt.given(typed_delay)}: name the motor with the delay you fly "
+                   f"(for example {_designation(motor, max(motor.delays))}) and clear delay_s",
+                   "delay")
         base = MotorData(
             designation=_designation(motor, delay),
             code=motor.code,
@@ -565,11 +581,14 @@ def solve(ws: Worksheet, base_dir: str | Path | None = None) -> Solution:
                               depends=_BETA))
         sol.steps.append(Step("4", "Burnout altitude and velocity", blocked=blocked(_FLIGHT) or reason,
                               figure=_figure_names(motors[0] if motors else None), depends=_FLIGHT))
-    flew = stage_results and len(stage_results) == n and not ck.problems
+    # A problem with the delay alone blocks step 8, not the coast and apogee (5-7).
+    delay_problem = next((p.message for p in ck.problems if p.group == "delay"), None)
+    flew = (stage_results and len(stage_results) == n
+            and not any(p.group != "delay" for p in ck.problems))
 
     # Steps 5-8: the coast of the top stage -----------------------------------
     if flew:
-        _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stage_results, rep)
+        _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stage_results, rep, delay_problem)
     else:
         reason = blocked(_DELAY) or (ck.problems[0].message if ck.problems else "an input above is missing")
         for number, name in (("5", "Coasting β"), ("6", "Coasting altitude"), ("7", "Apogee point"),
@@ -780,7 +799,7 @@ def _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep):
     return results
 
 
-def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None:
+def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep, delay_problem=None) -> None:
     motors, counts = v["motors"], v["counts"]
     top, c = motors[-1], counts[-1]
     n = len(motors)
@@ -834,6 +853,10 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep) -> None
               figure="Figure 11B", depends=_DELAY)
     s8.lines.append(f"Coasting Time from Figure 11B = {fmt.quantity(t_c, 's')}")
     s8.results.append(Quantity("t_c_s", "t_c", t_c, "s", 1, 0.10, rep.get("t_c_s")))
+    if delay_problem is not None:
+        s8.blocked = delay_problem
+        sol.steps.append(s8)
+        return
     verdict = _delay_check(top, s_b, beta_c, v_b, t_c, apogee)
     s8.verdict = verdict
     s8.lines.append(verdict.message)
@@ -872,14 +895,14 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
         headline = "EJECTS AT BURNOUT"
         msg = (f"The {top.designation} has no delay (a booster motor): the parachute would deploy at "
                f"burnout, {s_b:.0f} ft up at {v_b:.0f} ft/s, {t_c:.1f} s before apogee.")
-        if best_name:
+        if best_name and best != delay:
             msg += f" Use the {best_text} instead."
     elif eject_alt <= 0:
         kind = "lands"
         headline = "LANDS BEFORE EJECTION"
         msg = (f"A {delay:.0f} s delay is {delay - t_c:.1f} s past apogee: the rocket would reach the "
                f"ground before ejection.")
-        if best_name:
+        if best_name and best != delay:
             msg += f" Use the {best_text}."
     elif delay < t_c - NEAR_APOGEE_S:
         kind = "before"
