@@ -109,7 +109,8 @@ def test_a_plugged_top_stage_has_no_ejection_charge():
     assert "plugged (P): it has no ejection charge" in " ".join(sol.step("1").notes)
     data = sol.to_json()
     assert data["verdict"] == "plugged"
-    assert data["delay_s"] == data["coast_time_s"]  # when a timer or altimeter should fire
+    assert data["delay_s"] is None  # it has none
+    assert data["deploy_at_s"] == data["coast_time_s"]  # when a timer or altimeter should fire
     assert data["ejection_altitude_ft"] == data["apogee_ft"]
     assert data["recommended_motor"] is None
     json.dumps(data, allow_nan=False)  # valid JSON: no NaN anywhere

@@ -62,3 +62,14 @@ async def test_a_thrust_curve_rocket_shows_the_curve_flight_beside_the_apogee():
         assert f"apogee {curve['apogee_ft']:.0f} ft" in note
         # The closed form and the curve agree within the few percent issue 7 expects.
         assert abs(curve["difference_percent"]) < 2.0
+
+
+async def test_a_plugged_top_stage_opens_and_says_it_has_no_ejection_charge():
+    app = make_app(DATA / "motor_files" / "plugged.toml")
+    async with app.run_test(size=(120, 40)) as pilot:
+        await pilot.pause()
+        assert app.solution.ok and app.solution.verdict.kind == "plugged"
+        assert app.solution.results["delay_s"] is None
+        await pilot.press("f8")  # the profile still flies to apogee
+        await pilot.pause()
+        assert type(app.screen).__name__ == "ProfileScreen"

@@ -215,7 +215,9 @@ def summary(solution: Solution, system: str, practice: Practice | None) -> tuple
         return first, Content(f"{right} of {total} answers right so far · F5 leaves practice mode"), "practice"
     first_parts = [("Apogee " + units.quantity(r["apogee_ft"], "ft", 0, system), "bold"),
                    "   coast time " + units.quantity(r["coast_time_s"], "s", 1, system)]
-    if top:
+    if top and r["delay_s"] is None:
+        first_parts.append(f"   {top}: no ejection charge")
+    elif top:
         first_parts.append(f"   {top} delay " + units.quantity(r["delay_s"], "s", 0, system))
     report_apogee = ws.report.get("apogee_ft")
     if report_apogee is not None:

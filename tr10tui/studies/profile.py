@@ -177,7 +177,7 @@ def plan_from_solution(solution, *, drag_free=False) -> FlightPlan:
     beta_c = math.inf if drag_free else float(solution.results["beta_c"])
     cda = 0.0 if drag_free else area / sigma
     return FlightPlan(tuple(burns), beta_c, w_coast, cda, sigma,
-                      float(solution.results["delay_s"]), drag_free)
+                      float(solution.verdict.delay_s), drag_free)  # plugged: t_c (apogee)
 
 
 def profile_of(solution, step_s=DEFAULT_STEP_S, *, drag_free=False) -> Profile:

@@ -271,7 +271,8 @@ def results_table(solution) -> dict:
         table[key] = round(float(r[key]), 1)
     table["beta_c"] = round(float(r["beta_c"]), 3)
     table["coast_time_s"] = round(float(r["coast_time_s"]), 2)
-    table["delay_s"] = float(r["delay_s"])
+    if r["delay_s"] is not None:
+        table["delay_s"] = float(r["delay_s"])
     if r["recommended_delay_s"] is not None:
         table["recommended_delay_s"] = float(r["recommended_delay_s"])
     table["verdict"] = solution.verdict.headline.lower()

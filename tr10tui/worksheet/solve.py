@@ -869,7 +869,9 @@ def _fill_coast(sol, ws, v, ignition, cda, sigma, standard, stages, rep, delay_p
         "coast_altitude_ft": s_c,
         "coast_time_s": t_c,
         "apogee_ft": apogee,
-        "delay_s": verdict.delay_s,
+        # A plugged motor has no delay: null, and when to deploy by other means.
+        "delay_s": None if verdict.kind == "plugged" else verdict.delay_s,
+        "deploy_at_s": verdict.delay_s if verdict.kind == "plugged" else None,
         "recommended_delay_s": verdict.recommended_delay_s,
         "recommended_motor": verdict.recommended_designation,
         "ejection_altitude_ft": verdict.ejection_altitude_ft,
