@@ -210,6 +210,8 @@ def test_a_recommended_delay_that_is_no_longer_made_says_so():
     sol = solve(sample_problem())
     assert sol.verdict.recommended_designation == "A8-5"
     assert "A8-5 (no longer made)" in sol.verdict.message
+    assert sol.verdict.recommended_discontinued
+    assert not solve(load(BAD.parent.parent.parent / "worksheets" / "big-bertha.toml")).verdict.recommended_discontinued
 
 
 def test_delay_s_with_a_catalogue_motor_is_checked_not_ignored():

@@ -129,7 +129,8 @@ def verdict_text(verdict: Verdict, system: str) -> Content:
     parts.append((units.convert_text(verdict.message, system), ""))
     extra = []
     if verdict.recommended_designation and verdict.recommended_delay_s != verdict.delay_s:
-        extra.append(f"Use instead: {verdict.recommended_designation}")
+        gone = " (no longer made)" if verdict.recommended_discontinued else ""
+        extra.append(f"Use instead: {verdict.recommended_designation}{gone}")
     elif verdict.recommended_designation:
         extra.append(f"Delay to use: {verdict.recommended_designation} (the one chosen)")
     extra.append("Altitude at ejection: " + units.quantity(verdict.ejection_altitude_ft, "ft", 0, system))
@@ -229,7 +230,8 @@ def summary(solution: Solution, system: str, practice: Practice | None) -> tuple
 def _advice(v: Verdict, system: str) -> str:
     parts = []
     if v.recommended_designation and v.recommended_delay_s != v.delay_s:
-        parts.append(f"use the {v.recommended_designation} instead")
+        gone = " (not made)" if v.recommended_discontinued else ""  # short: the banner is one line
+        parts.append(f"use the {v.recommended_designation}{gone} instead")
     elif v.recommended_designation and v.kind in ("before", "after"):
         parts.append("the closest delay made")
     parts.append("ejection at " + units.quantity(v.ejection_altitude_ft, "ft", 0, system))

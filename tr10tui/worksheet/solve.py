@@ -84,6 +84,8 @@ class Verdict:
     recommended_designation: str | None
     ejection_altitude_ft: float
     ejection_velocity_fps: float
+    #: The recommended motor is no longer made (the report marks it so).
+    recommended_discontinued: bool = False
 
 
 @dataclass
@@ -932,7 +934,7 @@ def _delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
     if top.discontinued or _discontinued_delay(top, delay):
         msg += f" The {top.designation} is no longer made."
     return Verdict(kind, headline, msg, delay, t_c, None if best is None else float(best), best_name,
-                   eject_alt, v_eject)
+                   eject_alt, v_eject, recommended_discontinued=best_text != best_name)
 
 
 def _no_ejection(top: MotorData, t_c, apogee) -> Verdict:
