@@ -71,3 +71,9 @@ def test_usage_mistakes_are_one_line_too(args, capsys):
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith(f"tr10tui {args[0]}: ")
     assert "--help" in err
+
+
+def test_a_mistyped_command_is_named_as_one(capsys):
+    assert main(["slove"]) == 2
+    err = capsys.readouterr().err
+    assert "did you mean 'tr10tui solve'" in err and err.count("\n") == 1

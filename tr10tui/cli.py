@@ -6,7 +6,9 @@ with one line on stderr and exit status 2, never a traceback.
 """
 
 import argparse
+import difflib
 import sys
+from pathlib import Path
 
 from .errors import Tr10Error
 
@@ -58,6 +60,12 @@ def main(argv=None) -> int:
             args = parser.parse_args(argv[1:])
             return module.run(args)
         args = _app_parser(commands).parse_args(argv)
+        if args.file and not Path(args.file).exists() and not args.file.endswith(".toml"):
+            # Most likely a mistyped command rather than a worksheet.
+            near = difflib.get_close_matches(args.file, list(commands), n=1)
+            hint = f"did you mean 'tr10tui {near[0]}'? " if near else ""
+            return _fail(f"{args.file}: no such worksheet file or command; {hint}"
+                         f"commands: {', '.join(commands)}")
         return _run_app(args.file)
     except Tr10Error as err:
         return _fail(str(err))
