@@ -253,3 +253,14 @@ def test_staging_does_not_need_the_worksheets_own_motor(capsys):
     bad = ROOT / "tests" / "data" / "worksheets" / "cannot-lift-off.toml"
     data = run_json(capsys, "staging-study", bad, "--lower", "D12-0", "--top", "D12-7")
     assert data["higher"] in ("three-stage", "two-stage", "equal")
+
+
+def test_staging_study_says_when_it_does_not_use_the_worksheets_motors():
+    from pathlib import Path
+
+    from tr10tui.studies.experiments import staging_study
+    from tr10tui.worksheet import load
+
+    ws = load(Path(__file__).resolve().parent.parent / "worksheets" / "three-stage.toml")
+    result = staging_study(ws)  # C6-0 + B6-0 + B6-6: the first two differ
+    assert any("its motors are not used" in a for a in result.assumed)

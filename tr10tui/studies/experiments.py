@@ -659,6 +659,12 @@ def staging_study(ws, base_dir=None, *, lower: str | None = None, top: str | Non
     else:
         lower_1 = lower_2 = lower or STAGING_LOWER
         top_m = top or STAGING_TOP
+        if lower is None or top is None:
+            assumed.append(
+                f"this worksheet's stages are not one of the pair (three stages whose first two share "
+                f"a motor, or two with two motors in the first), so its motors are not used: the {'report' if lower is None and top is None else 'default'} pair "
+                f"{lower_1} + {lower_1} + {top_m} against 2×{lower_1} + {top_m} flies on its body "
+                "(--lower and --top choose others)")
         if airframe_oz is None:
             a1 = a2 = STAGING_AIRFRAME_OZ
             assumed.append(f"each booster airframe of the three-stage rocket weighs "
