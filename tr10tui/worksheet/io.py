@@ -17,7 +17,7 @@ from pathlib import Path
 import tomli_w
 
 from ..errors import WorksheetFileError
-from .model import REPORT_KEYS, Stage, Worksheet
+from .model import REPORT_KEYS, STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F, Stage, Worksheet
 
 FORMAT = "tr10tui-worksheet"
 VERSION = 1
@@ -163,8 +163,8 @@ def loads(text: str, path: str | Path = "<worksheet>") -> Worksheet:
         empty_weight_oz=_num(rocket.get("empty_weight_oz")),
         cd=_num(rocket.get("cd")),
         cda_in2=_num(rocket.get("cda_in2")),
-        site_altitude_ft=_num(site.get("altitude_ft", 0.0)),
-        site_temperature_f=_num(site.get("temperature_f", 59.0)),
+        site_altitude_ft=_num(site.get("altitude_ft", STANDARD_ALTITUDE_FT)),
+        site_temperature_f=_num(site.get("temperature_f", STANDARD_TEMPERATURE_F)),
         stages=stages,
         report={k: float(v) for k, v in report.items()},
         extra=extra,

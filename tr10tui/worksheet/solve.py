@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .. import physics
-from ..catalog import get_tube, resolve_designation
+from ..catalog import designation, get_motor, get_tube, resolve_designation
 from ..errors import Tr10Error
 from . import format as fmt
 from .model import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F, Stage, Worksheet
@@ -287,12 +287,12 @@ def _resolve_motor(ck: _Checker, stage: Stage, k: int, n: int, base_dir) -> Moto
                 return None
         if typed_delay is not None and typed_delay != delay:
             ck.add(f"{where}.delay_s",
-                   f"{prefix}the {_designation(motor, delay)} has a {delay} s delay, not "
+                   f"{prefix}the {designation(motor, delay)} has a {delay} s delay, not "
                    f"{fmt.given(typed_delay)}: name the motor with the delay you fly "
-                   f"(for example {_designation(motor, max(motor.delays))}) and clear delay_s",
+                   f"(for example {designation(motor, max(motor.delays))}) and clear delay_s",
                    "delay")
         base = MotorData(
-            designation=_designation(motor, delay),
+            designation=designation(motor, delay),
             code=motor.code,
             delay_s=float(delay),
             delays=tuple(motor.delays),
@@ -323,12 +323,6 @@ def _resolve_motor(ck: _Checker, stage: Stage, k: int, n: int, base_dir) -> Moto
                f"loaded motor weight {fmt.given(base.weight_oz)} oz", "weights")
         return None
     return base
-
-
-def _designation(motor, delay) -> str:
-    from ..catalog import designation
-
-    return designation(motor, delay)
 
 
 def _motor_from_file(ck: _Checker, stage: Stage, k: int, n: int, base_dir) -> MotorData | None:
@@ -618,7 +612,7 @@ def _ignition_weights(empty, motors, counts, airframes):
     return weights
 
 
-def _figure_names(motor: MotorData | None) -> tuple[str | None, str | None]:
+def _figure_names(motor: MotorData | None) -> str | None:
     if motor is None or not motor.figures:
         return None
     return " / ".join(f"Figure {f}" for f in motor.figures)
@@ -714,10 +708,9 @@ def _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep):
         beta_t = w_thrust / area
         thrust = c * m.thrust_oz
         a = thrust / w_thrust - 1.0
-        kk = "" if k == 1 else f".{k}"
         words = "" if n == 1 else ("first stage: " if k == 1 else f"stage {k}: ")
         # Step 3 (or the stage's β line).
-        s3 = Step(f"3{kk}" if k == 1 else f"4{kk}", "Thrusting β" if k == 1 else f"Stage {k} thrusting",
+        s3 = Step("3" if k == 1 else f"4.{k}", "Thrusting β" if k == 1 else f"Stage {k} thrusting",
                   depends=_FLIGHT)
         if c == 1 and k == 1:
             s3.formula = "Thrusting β = (W_I − ½W_p) / C_DA" + ("" if standard else " K")
@@ -752,7 +745,7 @@ def _fly_stages(sol, ck, ws, v, ignition, cda, sigma, standard, rep):
         except ValueError as err:
             msg = f"{words}{err}"
             ck.add(f"stage[{k}].motor", msg, "thrust")
-            blocked_step = Step(f"4{kk}", f"Stage {k} thrusting" if k > 1 else "Burnout altitude and velocity",
+            blocked_step = Step("4" if k == 1 else f"4.{k}", f"Stage {k} thrusting" if k > 1 else "Burnout altitude and velocity",
                                 blocked=msg, depends=_FLIGHT)
             sol.steps.append(blocked_step)
             return results
@@ -953,8 +946,6 @@ def _suffix(designation: str) -> str:
 
 def _discontinued_delay(top: MotorData, delay) -> bool:
     try:
-        from ..catalog import get_motor
-
         motor = get_motor(top.code)
     except (Tr10Error, ValueError):
         return False
