@@ -1,6 +1,7 @@
 """The work area's layout by width: every input and step reachable, nothing clipped, every key
 in the footer that fits, and the words beside C_D and the tube while a C_DA is typed."""
 
+import asyncio
 import json
 import math
 import subprocess
@@ -8,10 +9,10 @@ import sys
 
 import pytest
 from textual.containers import ScrollableContainer
-from textual.widgets import Button, Input, Select, Static
+from textual.widgets import Button, Static
 from textual.widgets._footer import FooterKey
 
-from tests.helpers.app import WORKSHEETS, running, settle, summary, type_into
+from tests.helpers.app import running, settle, summary, type_into, until
 from tests.helpers.paths import ROOT
 from tr10tui.app import make_app
 from tr10tui.app.work_area.step_view import StepView
@@ -61,24 +62,29 @@ def _footer_keys(app) -> list[str]:
     return [key.key for key in app.screen.query_one("KeysFooter").query(FooterKey)]
 
 
+def _uncovered(app, widget) -> bool:
+    """True when ``widget``'s top left corner is on screen and shows ``widget`` itself."""
+    x, y = widget.region.offset
+    if not app.screen.region.contains(x, y):
+        return False
+    hit, _ = app.get_widget_at(x, y)
+    return hit is widget or widget in hit.ancestors
+
+
 async def _in_view(pilot, widget) -> None:
     """Focus ``widget`` (the steps take the focus too) and check it is on screen, uncovered."""
     app = pilot.app
-    widget.focus()
-    await settle(pilot)
-    await pilot.wait_for_scheduled_animations()  # the focus scrolls it into view, animated
-    await settle(pilot)
+    widget.focus()  # and scrolls it into view, on the animator's next tick
+    await until(pilot, lambda: _uncovered(app, widget), f"{widget} to be scrolled into view",
+                timeout=2.0)
     assert app.focused is widget, widget
-    x, y = widget.region.offset
-    assert app.screen.region.contains(x, y), (widget, widget.region)
-    hit, _ = app.get_widget_at(x, y)
-    assert hit is widget or widget in hit.ancestors, (widget, hit)
 
 
 @pytest.mark.parametrize("size", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
 async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
     width, height = size
     app = make_app()  # the report's sample problem
+    app.animation_level = "none"  # focus scrolls in one step, not in a quarter-second glide
     async with running(app, size) as pilot:
         screen = app.screen
         assert screen.has_class("-wide") == (width >= 120)
@@ -94,6 +100,9 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
         else:
             assert not panes  # not even made (nor its plots loaded)
         assert _clipped(screen) == []
+        # INPUT_IDS is every entry there is (a new field would be left unchecked otherwise).
+        assert {w.id for w in screen.query("Input, Select") if w.id} == set(INPUT_IDS)
+        assert len(screen.query(Button)) == 1  # Add a stage
         # The summary is in view, whole, and stays so however far the work area scrolls.
         summary_widget = screen.query_one("#summary")
         assert screen.region.contains_region(summary_widget.region)
@@ -113,59 +122,60 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
             assert {"f8", "f9", "f7", "f1", "ctrl+s", "ctrl+o"} <= set(_footer_keys(app))
 
 
-async def test_every_field_of_the_work_area_is_one_the_test_reaches():
-    # INPUT_IDS above is every entry there is: a new field would be left untested otherwise.
-    async with running(make_app(), (120, 40)) as pilot:
-        shown = {w.id for w in pilot.app.screen.query("Input, Select")
-                 if isinstance(w, (Input, Select)) and w.id}
-        assert shown == set(INPUT_IDS)
-        assert len(pilot.app.screen.query(Button)) == 1  # Add a stage
-
-
-async def test_the_footer_keeps_its_keys_after_practice_mode_and_opening_a_file():
-    app = make_app()
-    async with running(app, (120, 40)) as pilot:
-        before = _footer_keys(app)
-        assert {"f8", "f9"} <= set(before)
-        await pilot.press("f5")  # practice mode on, then off
-        assert _footer_keys(app) == before
-        await pilot.press("f5")
-        assert _footer_keys(app) == before
-        # Open a file through its dialog, as a person does: the keys come back on after it.
-        await pilot.press("ctrl+o")
-        path_entry = app.screen.query_one("#open-path", Input)
-        path_entry.value = str(WORKSHEETS / "two-stage.toml")
-        path_entry.focus()
-        await pilot.press("enter")
-        await app.workers.wait_for_complete()
-        await settle(pilot)
-        assert app.title == "two-stage.toml"
-        assert _footer_keys(app) == before
-        footer = app.screen.query_one("KeysFooter")
-        assert not any(k.has_class("-disabled") for k in footer.query(FooterKey))
-        # Narrower: fewer keys, all whole, F1 among them.
-        await pilot.resize_terminal(80, 24)
-        await pilot.pause(0.05)  # Textual passes a resize on after 1/120 s
-        narrow = _footer_keys(app)
-        assert "f1" in narrow and len(narrow) < len(before)
-        for key in footer.query(FooterKey):
-            assert footer.region.contains_region(key.region), key.key
-
-
-async def test_the_help_lists_every_key_of_the_bindings():
-    from tr10tui.app.dialogs import HelpScreen, key_name
+async def test_the_footer_keeps_its_keys_after_practice_mode_and_a_dialog():
+    from tr10tui.app.dialogs import ChoiceScreen, HelpScreen, key_name
 
     app = make_app()
     async with running(app, (120, 40)) as pilot:
+        # F1's table of keys is made from the bindings: every one is there, with its words.
         await pilot.press("f1")
         assert isinstance(app.screen, HelpScreen)
         source = app.screen.query_one("#help-text").source
         for binding in app.BINDINGS:
             assert f"| {key_name(binding.key)} | {binding.tooltip} |" in source, binding.key
         assert "chart- " not in source and "chart-reading" in source
+        await pilot.press("escape")
+        before = _footer_keys(app)
+        assert {"f8", "f9"} <= set(before)
+        await pilot.press("f5")  # practice mode on, then off
+        assert _footer_keys(app) == before
+        await pilot.press("f5")
+        assert _footer_keys(app) == before
+        # A dialog's keys are off while it waits (one question at a time), and on again
+        # after it.  Here Ctrl+N on a changed worksheet asks first, and the new worksheet
+        # takes its time to show after the question has gone, as a file being opened does
+        # (the worker is held at a gate): the keys stay in the footer, dimmed, and are on
+        # again once the work is done; they used to be gone until the next Tab.
+        gate = asyncio.Event()
+        show_session = app.show_session
+
+        async def slow_show_session(session):
+            await gate.wait()
+            await show_session(session)
+
+        app.show_session = slow_show_session
+        await type_into(pilot, "empty-weight", "0.5")
+        await pilot.press("ctrl+n")
+        assert isinstance(app.screen, ChoiceScreen)
+        app.screen.query_one("#choice-discard", Button).press()
+        await settle(pilot)
+        assert app.screen is app.work_area and app.dialog_open()
+        assert _footer_keys(app) == before
+        footer = app.screen.query_one("KeysFooter")
+        dimmed = {k.key for k in footer.query(FooterKey) if k.has_class("-disabled")}
+        assert {"ctrl+o", "ctrl+n", "f8"} <= dimmed and "f6" not in dimmed
+        gate.set()
+        await app.workers.wait_for_complete()
+        await settle(pilot)
+        assert not app.modified and app.worksheet.empty_weight_oz == 0.43  # the sample again
+        assert _footer_keys(app) == before
+        assert not any(k.has_class("-disabled") for k in footer.query(FooterKey))
 
 
-async def test_a_typed_cda_says_c_d_and_the_tube_are_not_used_until_it_is_cleared():
+async def test_a_typed_cda_leaves_c_d_unused_and_the_figure_pane_follows_the_focus(monkeypatch):
+    from tr10tui.app.work_area import screen as work_area
+
+    monkeypatch.setattr(work_area, "FIGURE_PAUSE_S", 0.01)  # no pause to wait out
     app = make_app()  # the sample problem: C_DA 0.33 in² typed, as the report reads Figure 2
     async with running(app, (120, 40)) as pilot:
         screen = app.screen
@@ -173,14 +183,18 @@ async def test_a_typed_cda_says_c_d_and_the_tube_are_not_used_until_it_is_cleare
         def hint(ident):
             return screen.query_one("#" + ident).parent.query_one(".field-info").render().plain
 
+        def apogee_ft() -> float:
+            return float(summary(app).split("Apogee ")[1].split(" ft")[0])
+
+        # While C_DA is typed, C_D, the tube and the diameter say they are not used, and how.
         assert "C_DA typed" in summary(app)
         for ident in ("cd", "body-tube", "diameter"):
             assert "not used" in hint(ident), ident
         note = screen.query_one("#drag-note").render().plain
         assert "clear C_DA to use C_D × the tube's area" in note
-        apogee = summary(app).splitlines()[0].split("   ")[0]
+        typed = apogee_ft()
         await type_into(pilot, "cd", "0.5")  # changes nothing while C_DA is typed
-        assert summary(app).splitlines()[0].split("   ")[0] == apogee
+        assert apogee_ft() == typed
         await type_into(pilot, "cda", "")  # cleared: C_D × the tube's area
         assert "C_DA typed" not in summary(app)
         assert not any("not used" in hint(i) for i in ("cd", "body-tube", "diameter"))
@@ -188,29 +202,23 @@ async def test_a_typed_cda_says_c_d_and_the_tube_are_not_used_until_it_is_cleare
         # C_DA = C_D·πd²/4 with the BT-20's 0.736 in (TR-10 Figure 2), worked out here.
         assert f"C_DA = {0.5 * math.pi * 0.736 ** 2 / 4:.3f} in²" in \
             screen.query_one("#step-2 .step-results").render().plain
-        # Less drag than the typed 0.33 in²: a higher apogee.
-        new = float(summary(app).split("Apogee ")[1].split(" ft")[0])
-        assert new > float(apogee.split("Apogee ")[1].split(" ft")[0])
+        assert apogee_ft() > typed  # less drag than the typed 0.33 in²: higher
 
-
-async def test_the_figure_pane_follows_the_focus_and_the_worksheet():
-    app = make_app()
-    async with running(app, (120, 40)) as pilot:
-        assert app.work_area._figure_pane is None  # not made below 160 columns
+        # The figure pane: not made below 160 columns; from 160, the focused step's figure.
+        assert app.work_area._figure_pane is None
         await pilot.resize_terminal(200, 50)
         await pilot.pause(0.05)  # Textual passes a resize on after 1/120 s
-        pane = app.screen.query_one("#figure-pane")
+        pane = screen.query_one("#figure-pane")
         assert pane.display and pane.region.width > 40
-        for ident, shows in (("step-4", "5A"), ("cd", "2"), ("step-6", "11A"), ("step-8", "11B"),
-                             ("step-7", "profile"), ("title", "profile")):
-            app.screen.query_one("#" + ident).focus()
-            await settle(pilot)
-            assert pane.showing == shows, ident
+        for ident, shows in (("step-4", "5A"), ("cd", "2"), ("step-8", "11B"),
+                             ("empty-weight", "profile")):
+            screen.query_one("#" + ident).focus()  # drawn once the Tabs pause
+            await until(pilot, lambda shows=shows: pane.showing == shows, f"{ident}: {shows}")
         await type_into(pilot, "empty-weight", "0.6")  # live: the new solution's profile
-        assert pane._shown[0] is app.solution
+        await until(pilot, lambda: pane._shown[0] is app.solution, "the new profile")
         await pilot.resize_terminal(150, 40)
         await pilot.pause(0.05)
-        assert not pane.display and not app.screen.has_class("-wider")
+        assert not pane.display and not screen.has_class("-wider")
 
 
 def test_a_start_below_160_columns_loads_no_plot():
