@@ -193,8 +193,8 @@ def test_rod_exit_speed(beta_t, a, rod, s_b, v_b, beta_c):
     (lambda: scalar.coast(1.0, 1e200), "square of the burnout velocity"),
     (lambda: closed_forms.coast(*_arr(1.0, 1e200)), "square of the burnout velocity"),
     (lambda: scalar.coast_state(1.0, 10.0, 1e308), "time from apogee"),
-    (lambda: scalar.density_ratio(-1e300, 59.0), "density ratio"),
-    (lambda: density.density_ratio(*_arr(-1e300, 59.0)), "density ratio"),
+    (lambda: scalar.density_ratio(-1e300, 59.0), "density factor K"),
+    (lambda: density.density_ratio(*_arr(-1e300, 59.0)), "density factor K"),
 ])
 def test_an_overflow_is_refused_in_words(call, words):
     with pytest.raises(ValueError, match=words) as err:

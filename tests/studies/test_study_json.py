@@ -39,7 +39,7 @@ MEASURE_CD = ["cd_per_flight", "cd_mean", "cd_std", "std", "measurements", "flig
 MEASUREMENT = ["flight", "kind", "measured", "cd"]
 TEMPERATURE = ["site_altitude_ft", "temperature_f", "apogee_ft", "coast_time_s", "current",
                "cases", "flights"]
-SITE_CASE = ["name", "altitude_ft", "temperature_f", "sigma", "apogee_ft", "coast_time_s",
+SITE_CASE = ["name", "altitude_ft", "temperature_f", "K", "sigma", "apogee_ft", "coast_time_s",
              "report_apogee_ft"]
 MARKED = ["temperature_f", "apogee_ft", "note"]
 CLUSTER = ["motor", "count", "payload_oz", "cluster", "single"]
@@ -103,8 +103,8 @@ def test_temperature(sample):
     data = result.to_json()
     assert list(data) == TEMPERATURE and plain(data) == data
     assert data["temperature_f"] == [30.0, 60.0]
-    assert list(data["current"]) == SITE_CASE and data["current"] == dataclasses.asdict(
-        result.current)
+    assert list(data["current"]) == SITE_CASE and data["current"] == {
+        **dataclasses.asdict(result.current), "K": result.current.sigma}  # "sigma": an alias
     assert all(list(c) == SITE_CASE for c in data["cases"])
     assert data["flights"] == [dict(zip(MARKED, (45.0, 500.0, "n"), strict=True))]
     assert result.flights == [(45.0, 500.0, "n")]  # still a tuple to unpack
@@ -182,7 +182,7 @@ def test_json_value_turns_numpy_and_nan_into_json():
     assert json_value((StageLayout("A8-3", 1, 0.0),)) == [
         {"motor": "A8-3", "count": 1, "airframe_oz": 0.0}]
     case = SiteCase("x", 1.0, 2.0, 0.9, 3.0, 4.0)
-    assert json_value(case) == dataclasses.asdict(case)
+    assert json_value(case) == {**dataclasses.asdict(case), "K": 0.9}  # its to_json: K, sigma
     numbers = FlightNumbers(1.0, 2.0, 3.0, 4.0, 5.0)
     assert json_fields(numbers, ["apogee_ft", ("t", "coast_time_s")]) == {"apogee_ft": 5.0,
                                                                             "t": 4.0}

@@ -118,7 +118,7 @@ def _require_finite(x, what):
     return x
 
 
-DENSITY_OVERFLOW = "the air density ratio σ of this site and temperature"
+DENSITY_OVERFLOW = "the density factor K of this site and temperature"
 
 
 def _check_beta(beta, name):

@@ -182,7 +182,7 @@ def fly_stack(empty_weight_oz, stages, cda_in2, sigma=1.0) -> StackFlight:
         area = cda_in2 * sigma
         if not area < math.inf:  # NaN: the area test in beta() reads it as no drag
             if area == math.inf:
-                raise ValueError(_scalar.overflow_message("the drag form factor C_DA·σ"))
+                raise ValueError(_scalar.overflow_message("the drag form factor C_DA·K"))
         return _chain(_ScalarOps(area), empty_weight_oz, rows)
     return _fly_arrays(empty_weight_oz, rows, cda_in2, sigma)
 
@@ -436,7 +436,7 @@ def _fly_arrays(empty, rows, cda, sigma) -> StackFlight:
     with np.errstate(over="ignore", invalid="ignore"):
         area = flat[1] * flat[2]
         if not (area.size == 0 or area.max() < np.inf):
-            raise ValueError(_scalar.overflow_message("the drag form factor C_DA·σ"))
+            raise ValueError(_scalar.overflow_message("the drag form factor C_DA·K"))
         flight = _chain(_ArrayOps(np, size, area), flat[0], flat_rows)
 
     def shaped(x):

@@ -165,7 +165,7 @@ def fly_thrust_curve(
     w0 = _number(lift_off_weight_oz, "lift-off weight", strict=True)
     wp_one = _number(propellant_oz, "propellant weight")
     cda = _number(cda_in2, "drag form factor C_DA")
-    sig = _number(sigma, "density ratio", strict=True)
+    sig = _number(sigma, "density factor K", strict=True)
     step = _number(max_step_s, "max step", strict=True)
     x0 = _number(initial_altitude_ft, "initial altitude")
     v0 = _number(initial_velocity_fps, "initial velocity")

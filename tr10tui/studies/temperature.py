@@ -40,10 +40,20 @@ class SiteCase:
     name: str
     altitude_ft: float  #: [ft]
     temperature_f: float  #: [°F]
-    sigma: float  #: density ratio [unitless]
+    sigma: float  #: K, the report's density factor ρ/ρ0 [unitless] (JSON "K", alias "sigma")
     apogee_ft: float  #: [ft]
     coast_time_s: float  #: [s]
     report_apogee_ft: float | None = None  #: the report's figure for its own sample rocket [ft]
+
+    #: The JSON keys, in order: (key, attribute).  "K" is the report's name for the density
+    #: factor, the name every output uses; "sigma" is kept beside it for one version, as
+    #: the ``solve --json`` output keeps it (worksheet/solution.py).
+    JSON_FIELDS: ClassVar[tuple] = ("name", "altitude_ft", "temperature_f", ("K", "sigma"),
+                                    "sigma", "apogee_ft", "coast_time_s", "report_apogee_ft")
+
+    def to_json(self) -> dict:
+        """One site of the ``temperature --json`` contract."""
+        return json_fields(self, self.JSON_FIELDS)
 
 
 class MarkedFlight(NamedTuple):
@@ -79,7 +89,7 @@ def temperature_study(rocket: StudyRocket, temperatures_f=None, flights=(),
                       site_altitude_ft: float | None = None) -> TemperatureStudy:
     """Experiment 4: apogee against launch temperature at the launch site (Figure 14).
 
-    σ = δ(H)·518.67/(T + 459.67) (``docs/model.md §4.2``) for each temperature T [°F]
+    K = δ(H)·518.67/(T + 459.67) (``docs/model.md §4.2``) for each temperature T [°F]
     at the site altitude H [ft] (the worksheet's unless given).  Measured
     flights with an apogee are marked at their own temperature, or at the
     worksheet's when they give none.  The report's cases (standard conditions,

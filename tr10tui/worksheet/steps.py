@@ -189,7 +189,7 @@ class Work:
 
     def k_text(self) -> str:
         i = self.inputs
-        return (f"K = {i.sigma:.3f} (density ratio at {fmt.given(i.site_altitude_ft)} ft and "
+        return (f"K = {i.sigma:.3f} (the density factor at {fmt.given(i.site_altitude_ft)} ft and "
                 f"{fmt.given(i.site_temperature_f)} °F; 1 at sea level and 59 °F)")
 
 

@@ -66,12 +66,13 @@ def run(args) -> int:
     for t, a, c in zip(result.temperatures_f, result.apogee_ft, result.coast_time_s, strict=True):
         say(f"  {t:6g}{cell(float(a), 0, 'ft'):>10}{cell(float(c), 2, 's'):>8}")
     cur = result.current
-    say(f"  this worksheet ({cur.altitude_ft:,.0f} ft, {cur.temperature_f:g} °F, sigma "
+    say(f"  this worksheet ({cur.altitude_ft:,.0f} ft, {cur.temperature_f:g} °F, K "
         f"{cur.sigma:.3f}): {cur.apogee_ft:.0f} ft", wrap=True)
     for c in result.cases:
         report = (f" (the report, for its own rocket: {c.report_apogee_ft:.0f} ft)"
                   if c.report_apogee_ft else "")
-        say(f"  {c.name}: sigma {c.sigma:.3f}, apogee {c.apogee_ft:.0f} ft{report}", wrap=True)
+        say(f"  {c.name}: K {c.sigma:.3f}, apogee {c.apogee_ft:.0f} ft{report}", wrap=True)
+    say("  K: the density factor (the report's Figure 1).")
     for t, a, note in result.flights:  # at most MAX_FLIGHTS
         say(f"  measured at {t:g} °F: {a:g} ft{(' — ' + title(note)) if note else ''}", wrap=True)
     return 0
