@@ -58,33 +58,34 @@ class Checker:
                     not positive or value > 0 or (value == 0 and allow_zero)) and (
                     low is None or value >= low) and (high is None or value <= high):
                 return value
+        of, tail = (f" of {unit}", f" {unit}") if unit else ("", "")  # "": no unit (C_D)
         if value is None or (isinstance(value, str) and not value.strip()):
             if required:
-                self.add(field_path, f"{words} is missing: enter a number of {unit}", group)
+                self.add(field_path, f"{words} is missing: enter a number{of}", group)
             return None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             try:
                 value = float(str(value).strip())
             except ValueError:
-                self.add(field_path, f"{words} must be a number of {unit}, not {value!r}", group)
+                self.add(field_path, f"{words} must be a number{of}, not {value!r}", group)
                 return None
         value = float(value)
         if math.isnan(value):
-            self.add(field_path, f"{words} is not a number (NaN): enter a number of {unit}", group)
+            self.add(field_path, f"{words} is not a number (NaN): enter a number{of}", group)
             return None
         if math.isinf(value):
             self.add(field_path, f"{words} must be finite, not infinite", group)
             return None
         if positive and (value < 0 or (value == 0 and not allow_zero)):
             least = "zero or more" if allow_zero else "more than zero"
-            self.add(field_path, f"{words} must be {least} {unit}, not {fmt.given(value)}", group)
+            self.add(field_path, f"{words} must be {least}{tail}, not {fmt.given(value)}", group)
             return None
         if low is not None and value < low:
-            self.add(field_path, f"{words} must be at least {fmt.given(low)} {unit}, "
+            self.add(field_path, f"{words} must be at least {fmt.given(low)}{tail}, "
                      f"not {fmt.given(value)}", group)
             return None
         if high is not None and value > high:
-            self.add(field_path, f"{words} must be at most {fmt.given(high)} {unit}, "
+            self.add(field_path, f"{words} must be at most {fmt.given(high)}{tail}, "
                      f"not {fmt.given(value)}", group)
             return None
         return value
@@ -158,7 +159,7 @@ def _check_drag(ck: Checker, ws: Worksheet):
         diameter = tube.diameter_in
     typed = ck.number(ws.cda_in2, "rocket.cda_in2", "drag form factor C_DA", "square inches",
                       _G.DRAG, required=False)
-    cd = ck.number(ws.cd, "rocket.cd", "drag coefficient C_D", "(unitless)", _G.DRAG,
+    cd = ck.number(ws.cd, "rocket.cd", "drag coefficient C_D", "", _G.DRAG,
                    required=typed is None)
     if typed is None and cd is not None and diameter is None and not ws.body_tube:
         ck.add("rocket.diameter_in", "body diameter is missing: pick a body tube or enter the "
