@@ -22,27 +22,66 @@ DECIMALS = {
 _SPECS = {d: f".{d}f" for d in range(10)}
 
 
+#: From this size up a number is written in scientific notation: no quantity of a model
+#: rocket comes near ten million, and 21 digits are unreadable.
+HUGE = 1e7
+#: Below this size (a millionth) a number that is not zero is written in scientific
+#: notation by :func:`number`, down to :data:`ZERO_NOISE`.
+TINY = 1e-6
+#: Below this size a number is the rounding noise of a zero, and printed as one.
+ZERO_NOISE = 1e-12
+#: Below this size :func:`given`'s four decimals would show nothing of a typed input.
+GIVEN_TINY = 1e-4
+
+
+def scientific(value: float, tiny: float = TINY) -> str | None:
+    """``value`` in scientific notation when it is huge or tiny, else None.
+
+    The one rule of every number the worksheet prints (the work area, ``solve``, the
+    printed page): a value of :data:`HUGE` or more, or a tiny one that is not zero
+    (under ``tiny``, but not the rounding noise of a zero, under :data:`ZERO_NOISE`),
+    is written with three significant digits: '1.00e+20', '5.89e-11'.
+
+    Parameters
+    ----------
+    value : float
+        A finite number.
+    tiny : float
+        The least size the caller's fixed decimals show [same unit as ``value``].
+    """
+    size = abs(value)
+    if size >= HUGE or ZERO_NOISE <= size < tiny:
+        return format(value, ".2e")
+    return None
+
+
 def number(value: float, decimals: int) -> str:
     """``value`` with ``decimals`` places; '—' for a value that is not finite; never "-0.00".
 
-    A huge value (10 million or more: no quantity of a model rocket comes near it, and 21
-    digits are unreadable) or a tiny one that is not zero (under 1e-6, but not the
-    rounding noise of a zero, under 1e-12) is written in scientific notation with three
-    significant digits: '1.00e+20', '5.89e-11'.
+    A huge or tiny value is written in scientific notation (:func:`scientific`):
+    '1.00e+20', '5.89e-11'.
     """
     if value is None or not math.isfinite(value):
         return "—"
-    size = abs(value)
-    if size >= 1e7 or 1e-12 <= size < 1e-6:
-        return format(value, ".2e")
+    shown = scientific(value)
+    if shown is not None:
+        return shown
     text = format(value, _SPECS.get(decimals) or f".{decimals}f")
     return "0" + text[2:] if text[0] == "-" and float(text) == 0 else text
 
 
 def given(value: float) -> str:
-    """An input as a person typed it: up to four decimals, no trailing zeros."""
+    """An input as a person typed it: up to four decimals, no trailing zeros.
+
+    A huge input, or one too small for four decimals to show (under
+    :data:`GIVEN_TINY`, not zero), is written in scientific notation
+    (:func:`scientific`): '1.00e+20 oz', '7.00e-05 in²', never 21 digits or '0.0001'.
+    """
     if value is None or not math.isfinite(value):
         return "—"
+    shown = scientific(value, GIVEN_TINY)
+    if shown is not None:
+        return shown
     text = format(value, ".4f").rstrip("0").rstrip(".")
     return text if text not in ("", "-0") else "0"
 
