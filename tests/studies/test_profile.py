@@ -351,7 +351,7 @@ def test_drawing_in_the_terminal(capsys, monkeypatch):
     monkeypatch.setenv("LINES", "24")
     assert main(["profile", str(TWO_STAGE), "--drag-free"]) == 0
     out = capsys.readouterr().out
-    assert "altitude [ft]" in out and "drag [oz]" in out
+    assert "altitude [ft]" in out and "drag [ozf]" in out
     assert "B1 1.70 s" in out and "drag-free" in out
     assert max(len(line) for line in out.splitlines()) <= 80
     assert "\x1b[" not in out  # no colour codes when not on a terminal

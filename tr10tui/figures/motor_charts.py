@@ -145,7 +145,7 @@ def burnout_chart(motor, quantity="altitude", *, against="beta", point=None, key
         x_label, parameter = "initial weight W_I [oz]", "β_t [oz/in²]"
         x_range = (w_lo, w_hi)
     reading = None
-    notes = [f"T = {_short(motor.thrust_oz)} oz, t_b = {_short(motor.burn_s)} s, "
+    notes = [f"T = {_short(motor.thrust_oz)} ozf, t_b = {_short(motor.burn_s)} s, "
              f"W_p = {_short(motor.propellant_oz)} oz"]
     if w_pt is not None:
         if _lifts(motor, w_pt):

@@ -35,8 +35,8 @@ __all__ = ["MAX_DRAWN_POINTS", "MEASURED_MARKER", "PROFILE_QUANTITIES", "draw_pr
 PROFILE_QUANTITIES = (
     ("altitude_ft", "altitude", "ft"),
     ("velocity_fps", "velocity", "ft/s"),
-    ("acceleration_g", "net acceleration", "g"),
-    ("drag_oz", "drag", "oz"),
+    ("acceleration_g", "net acceleration", "g's"),
+    ("drag_oz", "drag", "ozf"),  # a force: ounce-force, as the thrust
 )
 
 #: Most rows of a profile drawn in one panel (a terminal shows a few hundred columns).
