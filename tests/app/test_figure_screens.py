@@ -222,7 +222,22 @@ async def test_screens_open_over_the_workbook():
         await app.push_screen(FigureScreen.for_step(app.solution, "4"))
         await pilot.pause()
         assert isinstance(app.screen, FigureScreen) and app.screen.figure == "5A"
+        assert not app.screen.query_one("#figure-units", Static).display
         await pilot.press("escape")
+        await pilot.pause()
+        # The charts are the report's, in its units: in metric a caption says so, and the
+        # reading stays in feet (the sample problem's S_B, 46.1 ft off Figure 5A).
+        await pilot.press("f4")
+        await app.push_screen(FigureScreen.for_step(app.solution, "4"))
+        await pilot.pause()
+        caption = app.screen.query_one("#figure-units", Static)
+        assert app.unit_system == "metric" and caption.display
+        assert _text(caption) == "TR-10's charts, in the report's units: oz, ozf, in, in², ft, " \
+            "ft/s, oz/in²"
+        assert "S_B = 46.1 ft" in _text(app.screen.query_one("#figure-reading", Static))
+        await pilot.press("escape")
+        await pilot.pause()
+        await pilot.press("f4")
         await pilot.pause()
         await app.push_screen(ProfileScreen(app.solution))
         await pilot.pause()

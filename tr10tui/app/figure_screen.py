@@ -3,7 +3,8 @@
 :class:`FigureScreen` draws a chart of :mod:`tr10tui.figures.charts` (with
 :mod:`tr10tui.plots`); ``FigureScreen.for_step(solution, "4")`` opens the chart a
 work-area step reads.  n/p step through the figures, x swaps the axes of a
-motor chart, escape closes it.
+motor chart, escape closes it.  The charts are the report's, in its units: in metric
+(F4) a caption says so (:data:`REPORT_UNITS_CAPTION`) rather than converting them.
 """
 
 from __future__ import annotations
@@ -18,8 +19,12 @@ from tr10tui.app.modal import Modal
 from tr10tui.app.plot_widgets import ChartPlot
 from tr10tui.figures import charts
 from tr10tui.plots import legend_text, reading_text
+from tr10tui.worksheet.display_units import METRIC
 
-__all__ = ["FigureScreen"]
+__all__ = ["REPORT_UNITS_CAPTION", "FigureScreen"]
+
+#: Under a chart while the work area is in metric: the figures stay TR-10's, in its units.
+REPORT_UNITS_CAPTION = "TR-10's charts, in the report's units: oz, ozf, in, in², ft, ft/s, oz/in²"
 
 
 class FigureScreen(Modal[None]):
@@ -71,6 +76,8 @@ class FigureScreen(Modal[None]):
             yield ChartPlot(id="figure-plot")
             yield Static(id="figure-legend", classes="figure-text")
             yield Static(id="figure-reading", classes="figure-text")
+            yield Static(REPORT_UNITS_CAPTION, id="figure-units", classes="figure-text",
+                         markup=False)
             yield Footer()
 
     def on_mount(self) -> None:
@@ -90,6 +97,10 @@ class FigureScreen(Modal[None]):
         self.query_one("#figure-legend", Static).update(legend_text(chart, mono=self.app.no_color))
         self.query_one("#figure-reading", Static).update(reading_text(chart))
         self.query_one(ChartPlot).chart = chart
+        # The workbook's units (F4 is off while this screen is open); the bare figure
+        # viewer (``tr10tui figure --tui``) has none: the report's.
+        metric = getattr(self.app, "unit_system", None) == METRIC
+        self.query_one("#figure-units", Static).display = metric
 
     def watch_figure(self) -> None:
         self._draw()
