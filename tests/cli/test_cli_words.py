@@ -124,6 +124,23 @@ def test_a_motor_charts_thrust_is_in_ounce_force(capsys):
     assert f"T = {thrust} oz," not in out
 
 
+@pytest.mark.parametrize("form", [[], ["--markdown"]])
+def test_the_solution_gives_the_thrust_in_ozf_and_the_acceleration_in_gs(capsys, form):
+    """Step 3 of the report's sample problem: a = T/(W_I − ½W_p) − 1 with the A8's 28 oz of
+    thrust and W_I − ½W_p = 1.00 − ½·0.110 = 0.945 oz: 28/0.945 − 1 = 28.63 g's."""
+    out = _out(capsys, "solve", SAMPLE, *form).replace("\\", "")
+    a = A8["thrust"] / (0.43 + A8["weight"] - A8["prop"] / 2) - 1
+    assert f"= {A8['thrust']:g} ozf / 0.945 oz − 1 = {a:.2f} g's" in out
+    assert f"({A8['thrust']:g} ozf for the A8)" in out
+    assert not re.search(r"\d g$|\d g\)|28 oz\.", out, re.MULTILINE)
+
+
+def test_the_printed_page_gives_the_thrust_in_ozf_and_the_acceleration_in_gs(capsys):
+    assert main(["print", str(SAMPLE)]) == 0
+    page = capsys.readouterr().out
+    assert "28 ozf / 0.945 oz − 1 = 28.63 g&#x27;s" in page and "28 oz." not in page
+
+
 def test_the_profile_panels_say_gs_and_ounce_force(capsys, monkeypatch):
     monkeypatch.setenv("COLUMNS", "120")
     monkeypatch.setenv("LINES", "40")

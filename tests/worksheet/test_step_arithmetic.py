@@ -25,6 +25,7 @@ import pytest
 
 from tests.helpers.paths import WORKSHEETS
 from tr10tui.worksheet import Stage, Worksheet, load, solve
+from tr10tui.worksheet.display_units import solver_words
 from tr10tui.worksheet.page import page_lines, to_markdown
 
 G = 32.174  # the report's terminology table
@@ -412,7 +413,8 @@ def test_report_constants_shown_as_the_report_prints_them():
 
 
 def test_the_same_lines_in_markdown_and_on_the_page():
-    """The solution page (plain and Markdown) shows the substituted lines as the steps hold them."""
+    """The solution page (plain and Markdown) shows the substituted lines as the steps hold them,
+    in the work area's words (a thrust in ozf, an acceleration in g's: display_units.solver_words)."""
     sol = SOLUTIONS["two-stage"]
     markdown = to_markdown(sol)
     page = [text for kind, text in page_lines(sol) if kind == "line"]
@@ -421,5 +423,6 @@ def test_the_same_lines_in_markdown_and_on_the_page():
         for line in step.lines:
             if step.verdict is not None and line == step.verdict.message:
                 continue  # the verdict has its own kind
+            line = solver_words(line)
             assert f"    {line}\n" in markdown
             assert line in page

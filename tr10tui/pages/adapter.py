@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 from tr10tui.catalog import get_tube
 from tr10tui.figures import charts
 from tr10tui.worksheet import format as fmt
+from tr10tui.worksheet.display_units import solver_words
 from tr10tui.worksheet.model import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 
 __all__ = ["Given", "PageData", "PageStep", "Result", "page_data"]
@@ -112,8 +113,9 @@ def page_data(sol, *, blank: bool = False) -> PageData:
             results = (Result("3", "K", f"{sol.sigma:.3f}", "", float(sol.sigma)), *results)
         steps.append(PageStep(
             step.number, step.name, step.formula,
-            tuple(line for line in step.lines if verdict is None or line != verdict.message),
-            tuple(step.notes), results, keys, step.blocked,
+            tuple(solver_words(line) for line in step.lines  # "28 ozf", "28.63 g's"
+                  if verdict is None or line != verdict.message),
+            tuple(map(solver_words, step.notes)), results, keys, step.blocked,
             None if verdict is None else (verdict.headline, verdict.message)))
     figures = {}
     for key in drawn:

@@ -4,6 +4,7 @@ No rich here; the command line adds colour on top of :func:`page_lines`.
 """
 
 from tr10tui.textsafe import markdown_escape, visible
+from tr10tui.worksheet.display_units import solver_words
 from tr10tui.worksheet.solution import DATA_SET_WORDS, Solution, Step
 
 
@@ -49,9 +50,9 @@ def page_lines(sol: Solution, thrust_curve: dict | None = None,
             out.append(("formula", step.formula))
         for line in step.lines:
             kind = "verdict" if step.verdict and line == step.verdict.message else "line"
-            out.append((kind, line))
+            out.append((kind, solver_words(line)))  # "28 ozf", "28.63 g's", as the app
         for note in step.notes:
-            out.append(("note", f"({note})"))
+            out.append(("note", f"({solver_words(note)})"))
         compare = _report_line(step)
         if compare:
             out.append(("result", compare))

@@ -317,7 +317,7 @@ def _thrust(spec: StepSpec, work: Work, k: int) -> Step:
                     f"{fmt.quantity(w_thrust, 'oz3')} − 1 = {a:.2f} g")
     s3.lines += work.defs.define(("a", "a: the drag-free acceleration, in g's"))
     s3.lines += work.defs.define(
-        ("T", f"T: the motor's average thrust, total impulse / burn time ({each} oz. for the "
+        ("T", f"T: the motor's average thrust, total impulse / burn time ({each} ozf for the "
               f"{m.code})"),
         *((("N", "N: the motors burning together in the stage"),) if c > 1 else ()))
     s3.results.append(Quantity("a", "a", a, "g's", 2, 0.03))
