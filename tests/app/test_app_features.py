@@ -258,7 +258,7 @@ async def test_experiment_2_adds_a_flight_from_a_log_and_fits_its_trace(tmp_path
     outside = tmp_path.parent / f"{tmp_path.name}-outside.csv"
     write_log(outside, flight)
     app = Host(screen)
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         # A log outside the worksheet's folder is refused in words.
         await _type(pilot, "#flight-log", str(outside))

@@ -6,7 +6,7 @@ import pytest
 from textual.app import App
 from textual.widgets import DataTable, Input, Select, Static
 
-from tests.helpers.app import text
+from tests.helpers.app import running, settle, text
 from tests.helpers.paths import WORKSHEETS
 from tests.helpers.study import A8, C6, oracle_single
 from tr10tui.app.studies import (
@@ -51,11 +51,6 @@ def sample():
     return load(WORKSHEETS / "sample-problem.toml")
 
 
-async def settle(pilot):
-    await pilot.pause()
-    await pilot.pause()
-
-
 async def submit(pilot, screen, input_id, text):
     field = screen.query_one(f"#{input_id}", Input)
     field.focus()
@@ -83,7 +78,7 @@ async def test_every_screen_opens_draws_and_closes(key, cls):
     ws = sample()
     before = ws.copy()
     app = Host(cls(ws))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert isinstance(screen, cls) and problem_text(screen) == ""
@@ -100,7 +95,7 @@ async def test_every_screen_opens_draws_and_closes(key, cls):
 
 async def test_record_flights_and_see_cd():
     app = Host(MeasureCdScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         screen.query_one("#flight-time", Input).value = "5.0"
@@ -122,7 +117,7 @@ async def test_record_flights_and_see_cd():
 
 async def test_impossible_flight_is_refused_with_the_reason():
     app = Host(MeasureCdScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         await submit(pilot, screen, "flight-apogee", "5000")
@@ -137,7 +132,7 @@ async def test_delete_a_recorded_flight():
     ws = sample()
     ws.extra["flights"] = [{"apogee_ft": 520.0}, {"apogee_ft": 500.0, "note": "gusty"}]
     app = Host(MeasureCdScreen(ws))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         table = screen.query_one("#flights", DataTable)
@@ -155,7 +150,7 @@ async def test_delete_a_recorded_flight():
 
 async def test_multi_stage_worksheet_says_why():
     app = Host(MeasureCdScreen(load(WORKSHEETS / "two-stage.toml")))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         await submit(pilot, screen, "flight-apogee", "1500")
@@ -166,7 +161,7 @@ async def test_bad_flights_table_is_shown_not_raised():
     ws = sample()
     ws.extra["flights"] = [{"apogee": 3}]
     app = Host(MeasureCdScreen(ws))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         assert "unknown key" in problem_text(app.screen)
 
@@ -176,7 +171,7 @@ async def test_bad_flights_table_is_shown_not_raised():
 
 async def test_drag_free_numbers():
     app = Host(DragFreeScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert screen.query_one("#drag-table", DataTable).row_count == 5
@@ -188,7 +183,7 @@ async def test_temperature_site_altitude_is_settable():
     ws = load(WORKSHEETS / "denver.toml")
     ws.extra["flights"] = [{"apogee_ft": 760.0, "temperature_f": 70.0}]
     app = Host(TemperatureScreen(ws))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert screen.result.site_altitude_ft == 5000.0
@@ -200,7 +195,7 @@ async def test_temperature_site_altitude_is_settable():
 
 async def test_cluster_count_and_payload_are_kept_for_the_file():
     app = Host(ClusterScreen(load(WORKSHEETS / "scrambler.toml")))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert screen.result.count == 3
@@ -217,7 +212,7 @@ async def test_cluster_count_and_payload_are_kept_for_the_file():
 
 async def test_staging_answers_which_goes_higher():
     app = Host(StagingScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert "goes higher" in str(screen.query_one("#staging-answer", Static).render())
@@ -239,7 +234,7 @@ async def test_staging_answers_which_goes_higher():
 
 async def test_sweep_another_input():
     app = Host(SweepScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert screen.result.parameter == "empty-weight"
@@ -262,7 +257,7 @@ async def test_sweep_another_input():
 
 async def test_optimum_weight_says_already_heavier():
     app = Host(OptimumWeightScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         assert screen.result.already_heavier and screen.result.ballast_oz == 0.0
@@ -271,7 +266,7 @@ async def test_optimum_weight_says_already_heavier():
 
 async def test_rank_motors_rod_and_safe_speed():
     app = Host(RankMotorsScreen(sample()))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         screen = app.screen
         table = screen.query_one("#ranking", DataTable)
@@ -293,7 +288,7 @@ async def test_a_worksheet_that_does_not_solve_shows_its_problem():
     ws = sample()
     ws.empty_weight_oz = -1.0
     app = Host(OptimumWeightScreen(ws))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         assert "empty weight" in problem_text(app.screen)
 
@@ -305,7 +300,7 @@ async def test_menu_opens_a_study_and_changes_reach_the_worksheet():
     ws = sample()
     changed = []
     app = Host()
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         open_study(app, ws, key=None, on_change=lambda: changed.append(True))
         await settle(pilot)
         assert isinstance(app.screen, StudiesMenu)
@@ -325,7 +320,7 @@ async def test_menu_opens_a_study_and_changes_reach_the_worksheet():
 
 async def test_menu_cancel():
     app = Host(StudiesMenu())
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         await pilot.press("escape")
         await settle(pilot)
@@ -337,7 +332,7 @@ async def test_screens_open_over_the_main_workbook():
 
     app = make_app(WORKSHEETS / "sample-problem.toml")
     changed = []
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await settle(pilot)
         for key, cls in (("measure-cd", MeasureCdScreen), ("rank-motors", RankMotorsScreen)):
             open_study(app, app.worksheet, app.base_dir, key=key, on_change=lambda: changed.append(1))
@@ -362,7 +357,7 @@ FIRST_FIELD = {"drag-free": "drag-table", "measure-cd": "flight-apogee",
 async def test_every_screen_at_80x24_focuses_its_first_field_fits_and_labels_its_fields():
     """One session, every screen in turn: focus, width, labels and words (independent checks)."""
     app = NoAutoFocusHost()
-    async with app.run_test(size=(80, 24)) as pilot:
+    async with running(app, (80, 24)) as pilot:
         for key, _title, _help, cls in STUDIES:
             ws = load(WORKSHEETS / "scrambler.toml") if key == "clusters" else sample()
             app.push_screen(cls(ws))
@@ -397,7 +392,7 @@ async def test_every_screen_at_80x24_focuses_its_first_field_fits_and_labels_its
 
 async def test_add_flight_leaves_the_focus_where_the_next_apogee_goes():
     app = NoAutoFocusHost(MeasureCdScreen(sample()))
-    async with app.run_test(size=(80, 24)) as pilot:
+    async with running(app, (80, 24)) as pilot:
         await settle(pilot)
         screen = app.screen
         assert app.focused.id == "flight-apogee"
@@ -412,7 +407,7 @@ async def test_add_flight_leaves_the_focus_where_the_next_apogee_goes():
 
 async def test_the_cursor_moves_and_reads_the_curves_under_it():
     app = Host(SweepScreen(sample()))
-    async with app.run_test(size=(80, 24)) as pilot:
+    async with running(app, (80, 24)) as pilot:
         await settle(pilot)
         screen = app.screen
 

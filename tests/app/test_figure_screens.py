@@ -9,6 +9,7 @@ import pytest
 from textual.app import App
 from textual.widgets import Static
 
+from tests.helpers.app import running, until
 from tests.helpers.paths import ROOT, SAMPLE
 from tr10tui.app.figure_screen import FigureScreen
 from tr10tui.app.plot_widgets import ChartPlot, ProfilePlot
@@ -49,7 +50,7 @@ async def test_every_figure_opens_with_its_reading(sample):
     """n steps through all 22 figures; the sample problem's own ones carry its reading."""
     app = Host(FigureScreen(sample, "1"))
     own = {"1", "2", "5A", "5B", "11A", "11B"}
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         screen = app.screen
         seen = []
         for _ in charts.figure_keys():
@@ -75,7 +76,7 @@ async def test_every_figure_opens_with_its_reading(sample):
 
 async def test_the_reading_is_on_screen(sample):
     app = Host(FigureScreen.for_step(sample, "4"))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         screen = app.screen
         assert screen.figure == "5A"
@@ -90,7 +91,7 @@ async def test_without_colour_each_curve_has_its_character(sample, monkeypatch):
     """NO_COLOR: the app draws in black and white, so the curves get characters, as piped."""
     monkeypatch.setenv("NO_COLOR", "1")
     app = Host(FigureScreen(sample, "5A"))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         screen = app.screen
         legend = _text(screen.query_one("#figure-legend", Static))
@@ -103,7 +104,7 @@ async def test_without_colour_each_curve_has_its_character(sample, monkeypatch):
                                            ("6", "11A"), ("8", "11B")])
 async def test_each_chart_step_opens_its_figure(sample, step, key):
     app = Host(FigureScreen.for_step(sample, step))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         assert app.screen.figure == key
         await pilot.press("escape")
@@ -118,7 +119,7 @@ def test_steps_without_a_figure(sample, step):
 
 async def test_swap_axes_on_motor_charts_only(sample):
     app = Host(FigureScreen(sample, "5A"))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         screen = app.screen
         assert screen.query_one(ChartPlot).chart.x_label.startswith("thrusting β_t")
@@ -137,14 +138,14 @@ async def test_swap_axes_on_motor_charts_only(sample):
 
 async def test_chart_resizes_with_the_terminal(sample):
     app = Host(FigureScreen(sample, "11A"))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         plot = app.screen.query_one(ChartPlot)
         small = plot.size
         lines_small = _text(plot).splitlines()
-        await pilot.resize_terminal(140, 45)
-        await pilot.pause()
-        assert plot.size.width > small.width and plot.size.height > small.height
+        await pilot.resize_terminal(140, 45)  # Textual lays out a resize on a timer of its own
+        await until(pilot, lambda: plot.size.width > small.width, "the resized layout")
+        assert plot.size.height > small.height
         lines_big = _text(plot).splitlines()
         assert len(lines_big) == plot.size.height > len(lines_small)
         assert max(len(line) for line in lines_big) == plot.size.width
@@ -152,7 +153,7 @@ async def test_chart_resizes_with_the_terminal(sample):
 
 async def test_profile_screen(sample):
     app = Host(ProfileScreen(sample))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         screen = app.screen
         plots = list(screen.query(ProfilePlot))
@@ -183,7 +184,7 @@ async def test_profile_screen(sample):
 
 async def test_profile_drag_free_from_the_start(sample):
     app = Host(ProfileScreen(sample, drag_free=True))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         assert app.screen.comparison is not None
         assert "1397 ft" in _text(app.screen.query_one("#profile-events", Static))
@@ -192,7 +193,7 @@ async def test_profile_drag_free_from_the_start(sample):
 async def test_profile_of_a_worksheet_that_does_not_solve():
     sol = solve(load(REPO / "tests" / "data" / "worksheets" / "cannot-lift-off.toml"))
     app = Host(ProfileScreen(sol))
-    async with app.run_test(size=SIZE) as pilot:
+    async with running(app, SIZE) as pilot:
         await pilot.pause()
         text = _text(app.screen.query_one("#profile-events", Static))
         assert text.startswith("No profile:") and "cannot lift off" in text
@@ -204,7 +205,7 @@ async def test_profile_of_a_worksheet_that_does_not_solve():
 async def test_multi_stage_profile_marks_every_burnout():
     sol = solve(load(REPO / "worksheets" / "three-stage.toml"))
     app = Host(ProfileScreen(sol))
-    async with app.run_test(size=(120, 40)) as pilot:
+    async with running(app, (120, 40)) as pilot:
         await pilot.pause()
         events = _text(app.screen.query_one("#profile-events", Static))
         for mark in ("B1 1.70 s", "B2 2.53 s", "B3 3.36 s", "A 10.26 s", "E 9.36 s"):
@@ -217,7 +218,7 @@ async def test_screens_open_over_the_workbook():
     if not hasattr(app_module, "make_app"):
         pytest.skip("the workbook is not built")
     app = app_module.make_app(SAMPLE)
-    async with app.run_test(size=(100, 40)) as pilot:
+    async with running(app, (100, 40)) as pilot:
         await pilot.pause()
         await app.push_screen(FigureScreen.for_step(app.solution, "4"))
         await pilot.pause()
