@@ -52,7 +52,8 @@ def _inside(line):
 def test_piped_figure_names_each_curve_by_its_character():
     """Piped, with no colour to tell the curves apart, each is drawn with the character
     the legend gives it: at β_t = 10 (the right edge) the curves stand in the order of
-    their values there, which come from the chart's data, not from the drawing."""
+    their values there, which come from the chart's data, not from the drawing.  Each
+    curve's name is written at its right end: read a column left of the names."""
     env = dict(os.environ, COLUMNS="80", LINES="24", PYTHONPATH=str(ROOT))
     env.pop("NO_COLOR", None)
     done = subprocess.run([sys.executable, "-m", "tr10tui", "figure", "5A", str(SAMPLE)],
@@ -67,7 +68,11 @@ def test_piped_figure_names_each_curve_by_its_character():
     assert sorted(named) == sorted(c.label + (" (yours)" if c.own else "") for c in chart.curves)
     assert len(set(named.values())) == len(named)  # one character each
     assert named["1 (yours)"] == "@"
-    edge = [area[-1] for area in map(_inside, out.splitlines()) if area]
+    names = max(len(n) for n in named)
+    edge = [area[-names - 2] for area in map(_inside, out.splitlines())
+            if area and len(area) > names + 2]
     seen = [mark for mark in edge if mark in named.values()]
     by_height = sorted(chart.curves, key=lambda c: -c.y[-1])  # top of the plot first
     assert seen == [named[c.label + (" (yours)" if c.own else "")] for c in by_height]
+    for name in named:  # each curve named at its end, as on the paper chart
+        assert any(area.rstrip().endswith(name) for area in map(_inside, out.splitlines()) if area)

@@ -54,7 +54,7 @@ class ChartPlot(TickedPlot):
             self.paint(lambda plt, width: self._paint_chart(plt, chart))
 
     def _paint_chart(self, plt, chart):
-        draw_chart(plt, chart, title=False, mono=self.app.no_color)
+        draw_chart(plt, chart, title=False, mono=self.app.no_color, height=self.size.height)
         return chart.x_range, chart.y_range
 
 

@@ -24,6 +24,7 @@ from tr10tui.plots.style import (
     curve_marker,
     hex_color,
 )
+from tr10tui.plots.ticks import FRAME_ROWS, label_rows
 
 __all__ = ["CurveStyle", "curve_styles", "draw_chart", "legend_text", "reading_text"]
 
@@ -53,7 +54,8 @@ def curve_styles(chart, *, mono: bool = False) -> tuple[CurveStyle, ...]:
     return tuple(styles)
 
 
-def draw_chart(plt, chart, *, title: bool = True, mono: bool = False) -> None:
+def draw_chart(plt, chart, *, title: bool = True, mono: bool = False,
+               height: int | None = None) -> None:
     """Draw ``chart`` on the plotext figure ``plt`` (its data cleared first).
 
     Curves in the palette, the worksheet's own curve in gold on top; its operating
@@ -71,13 +73,18 @@ def draw_chart(plt, chart, *, title: bool = True, mono: bool = False) -> None:
     mono : bool
         For a terminal without colour: each curve with its own character (see
         :func:`curve_styles`), the guides dotted.
+    height : int, optional
+        The plot's height [rows]: given, each curve's name is written at its right end
+        (over its last cells, never two names on a row), so the curves read without colour
+        or the legend, as on the paper chart.
     """
     plt.clear_data()
     if title:
         plt.title(chart.title)
     plt.xlabel(chart.x_label)
     plt.ylabel(chart.y_label)
-    for style in curve_styles(chart, mono=mono):
+    styles = curve_styles(chart, mono=mono)
+    for style in styles:
         plt.plot(list(style.curve.x), list(style.curve.y), marker=style.marker, color=style.color)
     r = chart.reading
     if r is not None and math.isfinite(r.y):
@@ -88,8 +95,25 @@ def draw_chart(plt, chart, *, title: bool = True, mono: bool = False) -> None:
             plt.scatter([r.x], [r.y], marker=POINT_MARKER, color=POINT)
         else:
             plt.horizontal_line(r.y, color=GUIDE)
+    if height is not None and len(styles) > 1:
+        _name_the_ends(plt, chart, styles, max(2, height - FRAME_ROWS))
     plt.xlim(*chart.x_range)
     plt.ylim(*chart.y_range)
+
+
+def _name_the_ends(plt, chart, styles, rows: int) -> None:
+    """Each curve's name at its last point inside the chart's ranges, right-aligned."""
+    (x_lo, x_hi), (y_lo, y_hi) = chart.x_range, chart.y_range
+    ends = []
+    for style in styles:
+        inside = [(x, y) for x, y in zip(style.curve.x, style.curve.y, strict=True)
+                  if math.isfinite(x) and math.isfinite(y) and x_lo <= x <= x_hi
+                  and y_lo <= y <= y_hi]
+        if inside:
+            ends.append((style, *inside[-1]))
+    for (style, x, _y), y in zip(ends, label_rows([e[2] for e in ends], chart.y_range, rows, above=False),
+                                 strict=True):
+        plt.text(style.name, x, y, color=style.color, alignment="right")
 
 
 def legend_text(chart, *, mono: bool = False) -> Text:

@@ -36,7 +36,7 @@ from tr10tui.plots.style import (
     hex_color,
     thin,
 )
-from tr10tui.plots.ticks import nice_ticks, set_ticks, tick_label
+from tr10tui.plots.ticks import FRAME_ROWS, label_rows, nice_ticks, set_ticks, tick_label
 
 __all__ = [
     "CURSOR",
@@ -58,8 +58,7 @@ __all__ = [
 CURSOR = PALETTE[3]
 #: The colours of a chart's line curves, in order (then the rest of the palette).
 _LINE_COLORS = (CURVE, SECOND, *(c for c in PALETTE if c not in (CURVE, SECOND, CURSOR)))
-#: Rows and columns of a plot that are not its data area (title, frame, ticks, labels).
-_FRAME_ROWS = 5
+#: Columns of a plot that are not its data area (y tick labels, frame); its rows: FRAME_ROWS.
 _FRAME_COLUMNS = 8
 #: Cursor steps between two round ticks (the cursor stops on round values).
 _STEPS_PER_TICK = 5
@@ -160,21 +159,6 @@ def _y_range(chart: StudyChart, rows: int) -> tuple[float, float]:
     return math.floor(lo / step + 1e-9) * step, math.ceil(hi / step - 1e-9) * step
 
 
-def _label_rows(ends, y_range, rows):
-    """Where to write each curve's name: one row above its end, never two on one row."""
-    lo, hi = y_range
-    per_row = (hi - lo) / max(rows - 1, 1)
-    placed = []
-    for y in ends:
-        want = y + per_row if y + per_row <= hi else y - per_row
-        for _ in range(rows):  # bounded: at most one try a row
-            if all(abs(want - p) >= 0.99 * per_row for p in placed):
-                break
-            want = want - per_row if want - per_row >= lo else want + per_row
-        placed.append(want)
-    return placed
-
-
 def draw_study_chart(plt, chart: StudyChart, *, width: int, height: int,
                      cursor: float | None = None, title: bool = True):
     """Draw ``chart`` on the plotext figure ``plt`` (its data cleared first), ticks and all.
@@ -203,7 +187,7 @@ def draw_study_chart(plt, chart: StudyChart, *, width: int, height: int,
     x_unit = f" [{chart.x_unit}]" if chart.x_unit else ""
     plt.xlabel(chart.x_label + x_unit)
     plt.ylabel(chart.y_unit)
-    rows = max(2, height - _FRAME_ROWS)
+    rows = max(2, height - FRAME_ROWS)
     x_range = chart_x_range(chart)
     y_range = _y_range(chart, rows)
     ends = []
@@ -230,7 +214,7 @@ def draw_study_chart(plt, chart: StudyChart, *, width: int, height: int,
             plt.scatter([mark.x], [mark.y], marker=POINT_MARKER, color=mark.color)
     if cursor is not None and math.isfinite(cursor):
         plt.vertical_line(cursor, color=CURSOR)
-    for (name, x, _y, color), y in zip(ends, _label_rows([e[2] for e in ends], y_range, rows),
+    for (name, x, _y, color), y in zip(ends, label_rows([e[2] for e in ends], y_range, rows),
                                        strict=True):
         plt.text(name, x, y, color=color, alignment="right")
     plt.xlim(*x_range)
@@ -255,7 +239,7 @@ def draw_bars(plt, names, values, title: str, *, height: int, color=CURVE) -> tu
     plt.title(title)
     plt.bar(list(names), [float(v) for v in values], color=color, width=0.4)
     top = max([float(v) for v in values if math.isfinite(float(v))] + [1.0])
-    rows = max(2, height - _FRAME_ROWS)
+    rows = max(2, height - FRAME_ROWS)
     ticks = nice_ticks(0.0, top, max(2, rows // 2 + 1))
     step = ticks[1] - ticks[0] if len(ticks) > 1 else top
     y_range = (0.0, math.ceil(top / step - 1e-9) * step)

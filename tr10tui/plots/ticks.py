@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["nice_ticks", "set_ticks", "tick_label"]
+__all__ = ["FRAME_ROWS", "label_rows", "nice_ticks", "set_ticks", "tick_label"]
 
 #: Rows of a plot that are not its data area: title, frame (2), x ticks, x labels.
-_FRAME_ROWS = 5
+FRAME_ROWS = 5
 #: Columns of a plot that are not its data area (y tick labels and the frame), and
 #: the least room one x tick label needs.
 _FRAME_COLUMNS = 8
@@ -71,10 +71,39 @@ def set_ticks(plt, y_range, height: int, width: int | None = None, x_range=None)
     x_range : (float, float), optional
         The x axis drawn.
     """
-    rows = max(2, height - _FRAME_ROWS)
+    rows = max(2, height - FRAME_ROWS)
     ticks = nice_ticks(y_range[0], y_range[1], max(2, rows // 2 + 1))
     plt.yticks(ticks, [tick_label(t, ticks) for t in ticks])
     if width is not None and x_range is not None:
         most = max(2, (width - _FRAME_COLUMNS) // _X_TICK_COLUMNS + 1)
         xt = nice_ticks(x_range[0], x_range[1], most)
         plt.xticks(xt, [tick_label(t, xt) for t in xt])
+
+
+def label_rows(ends, y_range, rows, *, above: bool = True):
+    """Where to write each curve's name [y unit]: one row above its end (or, not ``above``, on
+    the end's own row, over the line's last cells), never two names on one row.
+
+    Parameters
+    ----------
+    ends : sequence of float
+        The curves' last values [y unit], in the order their names are written.
+    y_range : (float, float)
+        The y axis drawn.
+    rows : int
+        The plot's data rows.
+    above : bool
+        One row above the end (where a line's neighbours are far apart), or on it (where
+        they are one row apart, so a name above a line would sit at the end of the next).
+    """
+    lo, hi = y_range
+    per_row = (hi - lo) / max(rows - 1, 1)
+    placed = []
+    for y in ends:
+        want = y if not above else y + per_row if y + per_row <= hi else y - per_row
+        for _ in range(rows):  # bounded: at most one try a row
+            if all(abs(want - p) >= 0.99 * per_row for p in placed):
+                break
+            want = want - per_row if want - per_row >= lo else want + per_row
+        placed.append(want)
+    return placed

@@ -64,6 +64,6 @@ def draw(chart, *, width=None, height=None, color=None) -> str:
                        width=width, color=color)
     rows = max(12, height - footer.count("\n") - 1)
     plt = new_figure()
-    draw_chart(plt, chart, mono=not color)
+    draw_chart(plt, chart, mono=not color, height=rows)
     set_ticks(plt, chart.y_range, rows, width, chart.x_range)
     return plot_text(plt, width, rows, color=color).rstrip("\n") + "\n" + footer
