@@ -65,14 +65,15 @@ def set_ticks(plt, y_range, height: int, width: int | None = None, x_range=None)
     y_range : (float, float)
         The y axis drawn.
     height : int
-        The plot's height [rows]; about every other data row gets a tick.
+        The plot's height [rows]; about every third data row gets a tick (every other one
+        puts ticks one row apart where the rows round unevenly).
     width : int, optional
         The plot's width [columns]; with ``x_range``, round x ticks too.
     x_range : (float, float), optional
         The x axis drawn.
     """
     rows = max(2, height - FRAME_ROWS)
-    ticks = nice_ticks(y_range[0], y_range[1], max(2, rows // 2 + 1))
+    ticks = nice_ticks(y_range[0], y_range[1], max(2, rows // 3 + 1))
     plt.yticks(ticks, [tick_label(t, ticks) for t in ticks])
     if width is not None and x_range is not None:
         most = max(2, (width - _FRAME_COLUMNS) // _X_TICK_COLUMNS + 1)
