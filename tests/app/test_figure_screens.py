@@ -5,6 +5,9 @@ them the same way: ``push_screen(FigureScreen.for_step(solution, n))``).
 """
 
 
+import math
+import re
+
 import pytest
 from textual.app import App
 from textual.widgets import Static
@@ -19,6 +22,12 @@ from tr10tui.worksheet import load, solve
 
 REPO = ROOT
 SIZE = (80, 24)
+
+
+def _cursor_x(screen) -> float:
+    """The x the figure screen's cursor reads, from its words ("cursor at thrusting β_t 3.2")."""
+    line = _text(screen.query_one("#figure-reading", Static)).splitlines()[-1]
+    return float(re.match(r"cursor at .*? (-?[\d.]+)", line).group(1))
 
 
 def _text(widget) -> str:
@@ -83,6 +92,25 @@ async def test_the_reading_is_on_screen(sample):
         assert "S_B = 46.1 ft" in _text(screen.query_one("#figure-reading", Static))
         legend = _text(screen.query_one("#figure-legend", Static))
         assert legend.startswith("W_I [oz]:") and "1 (yours)" in legend
+        # A reader's cursor, as a ruler on the paper chart: it starts on a round value next to
+        # the reading (β_t = 2.86), → moves it on, and every curve is read under it.
+        start = _cursor_x(screen)
+        assert abs(start - 2.86) < 0.5
+        await pilot.press("right")
+        x = _cursor_x(screen)
+        assert x > start and round(x, 1) == x  # a round stop
+        line = _text(screen.query_one("#figure-reading", Static)).splitlines()[-1]
+        read = float(re.search(r"1 \(yours\) → ([\d.]+)", line).group(1))
+        # S_B = (β0/g)·ln cosh x, β0 = C·β_t, x = g·t_b·√(a/β0), a = T/(W_I − ½W_p) − 1 with
+        # C = (144/16)/(½ρ0) (docs/model.md §3.2) on the report's A8: 28 oz, 0.32 s, 0.11 oz.
+        g, beta0 = 32.174, 144 / 16 / (0.5 * 0.002378) * x
+        a = 28 / (1.0 - 0.11 / 2) - 1
+        assert read == pytest.approx(beta0 / g * math.log(math.cosh(g * 0.32 * math.sqrt(a / beta0))),
+                                     rel=0.01)
+        assert len(re.findall(r" → ", line)) == len(screen.chart.curves)  # every curve read
+        for _ in range(40):  # the cursor stops at the chart's right edge
+            await pilot.press("right")
+        assert _cursor_x(screen) == pytest.approx(screen.chart.x_range[1])
         await pilot.press("n")
         assert "V_B = 281.7 ft/s" in _text(screen.query_one("#figure-reading", Static))
 

@@ -2,8 +2,9 @@
 
 :class:`FigureScreen` draws a chart of :mod:`tr10tui.figures.charts` (with
 :mod:`tr10tui.plots`); ``FigureScreen.for_step(solution, "4")`` opens the chart a
-work-area step reads.  n/p step through the figures, x swaps the axes of a
-motor chart, escape closes it.
+work-area step reads.  n/p step through the figures, ←/→ move a reader's cursor
+along the x axis (every curve read under it, as with a ruler on the paper chart),
+x swaps the axes of a motor chart, escape closes it.
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ from tr10tui.app.modal import Modal
 from tr10tui.app.plot_widgets import ChartPlot
 from tr10tui.figures import charts
 from tr10tui.plots import legend_text, reading_text
+from tr10tui.plots.chart import cursor_stops, cursor_text
+from tr10tui.plots.study_curves import nearest_stop
 
 __all__ = ["FigureScreen"]
 
@@ -39,8 +42,10 @@ class FigureScreen(Modal[None]):
     CSS_PATH = "figures.tcss"
     BINDINGS = [
         Binding("escape", "close", "Close"),
-        Binding("n,right", "next_figure", "Next figure"),
-        Binding("p,left", "previous_figure", "Previous"),
+        Binding("n", "next_figure", "Next figure"),
+        Binding("p", "previous_figure", "Previous"),
+        Binding("left", "cursor(-1)", "Read the curves", key_display="←→"),
+        Binding("right", "cursor(1)", "Read the curves", show=False),
         Binding("x", "swap_axes", "Swap axes"),
     ]
 
@@ -85,11 +90,29 @@ class FigureScreen(Modal[None]):
     def _draw(self) -> None:
         chart = self.current_chart()
         self.chart = chart
+        self.stops = cursor_stops(chart)
+        x = chart.reading.x if chart.reading is not None else None
+        self.stop = nearest_stop(self.stops, x)
         self.query_one("#figure-title", Static).update(
             f"{chart.title}    [dim]({self.keys.index(self.figure) + 1}/{len(self.keys)})[/]")
         self.query_one("#figure-legend", Static).update(legend_text(chart, mono=self.app.no_color))
-        self.query_one("#figure-reading", Static).update(reading_text(chart))
-        self.query_one(ChartPlot).chart = chart
+        self._show_cursor()
+
+    def _show_cursor(self) -> None:
+        """The reading, the curves read at the cursor, and the chart with the cursor drawn."""
+        chart, x = self.chart, float(self.stops[self.stop])
+        text = reading_text(chart)
+        text.append("\n")
+        text.append_text(cursor_text(chart, x))
+        self.query_one("#figure-reading", Static).update(text)
+        plot = self.query_one(ChartPlot)
+        plot.cursor = x
+        plot.chart = chart
+
+    def action_cursor(self, step: int) -> None:
+        """Move the cursor one round stop along the x axis (it stops at the ends)."""
+        self.stop = min(max(self.stop + step, 0), len(self.stops) - 1)
+        self._show_cursor()
 
     def watch_figure(self) -> None:
         self._draw()

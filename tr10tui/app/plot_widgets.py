@@ -48,13 +48,16 @@ class ChartPlot(TickedPlot):
     """
 
     chart = reactive(None, always_update=True)
+    #: Where a reader's cursor stands [x unit], or None (set it before :attr:`chart`).
+    cursor = None
 
     def watch_chart(self, chart) -> None:
         if chart is not None:
             self.paint(lambda plt, width: self._paint_chart(plt, chart))
 
     def _paint_chart(self, plt, chart):
-        draw_chart(plt, chart, title=False, mono=self.app.no_color, height=self.size.height)
+        draw_chart(plt, chart, title=False, mono=self.app.no_color, height=self.size.height,
+                   cursor=self.cursor)
         return chart.x_range, chart.y_range
 
 

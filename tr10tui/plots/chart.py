@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 from rich.text import Text
 
+from tr10tui.plots.study_curves import CURSOR, round_stops, value_at
 from tr10tui.plots.style import (
     GUIDE,
     GUIDE_MONO_MARKER,
@@ -24,9 +25,10 @@ from tr10tui.plots.style import (
     curve_marker,
     hex_color,
 )
-from tr10tui.plots.ticks import FRAME_ROWS, label_rows
+from tr10tui.plots.ticks import FRAME_ROWS, label_rows, tick_label
 
-__all__ = ["CurveStyle", "curve_styles", "draw_chart", "legend_text", "reading_text"]
+__all__ = ["CurveStyle", "cursor_stops", "cursor_text", "curve_styles", "draw_chart", "legend_text",
+           "reading_text"]
 
 
 @dataclass(frozen=True)
@@ -55,7 +57,7 @@ def curve_styles(chart, *, mono: bool = False) -> tuple[CurveStyle, ...]:
 
 
 def draw_chart(plt, chart, *, title: bool = True, mono: bool = False,
-               height: int | None = None) -> None:
+               height: int | None = None, cursor: float | None = None) -> None:
     """Draw ``chart`` on the plotext figure ``plt`` (its data cleared first).
 
     Curves in the palette, the worksheet's own curve in gold on top; its operating
@@ -77,6 +79,9 @@ def draw_chart(plt, chart, *, title: bool = True, mono: bool = False,
         The plot's height [rows]: given, each curve's name is written at its right end
         (over its last cells, never two names on a row), so the curves read without colour
         or the legend, as on the paper chart.
+    cursor : float, optional
+        Where a reader's ruler stands [x unit]: a vertical line there (:func:`cursor_text`
+        reads the curves under it).
     """
     plt.clear_data()
     if title:
@@ -95,6 +100,8 @@ def draw_chart(plt, chart, *, title: bool = True, mono: bool = False,
             plt.scatter([r.x], [r.y], marker=POINT_MARKER, color=POINT)
         else:
             plt.horizontal_line(r.y, color=GUIDE)
+    if cursor is not None and math.isfinite(cursor):
+        plt.vertical_line(cursor, color=CURSOR)
     if height is not None and len(styles) > 1:
         _name_the_ends(plt, chart, styles, max(2, height - FRAME_ROWS))
     plt.xlim(*chart.x_range)
@@ -144,3 +151,26 @@ def reading_text(chart) -> Text:
     if notes:
         text.append("\n" + " · ".join(notes), style="dim")
     return text
+
+
+def cursor_stops(chart):
+    """The x values a reader's cursor steps through on ``chart``: round values [x unit]."""
+    return round_stops(*chart.x_range)
+
+
+def cursor_text(chart, x: float) -> Text:
+    """Every curve of ``chart`` read at ``x``, in its colour, on one line, as a student reads
+    the paper chart with a ruler: ``"at thrusting β_t 3.0 oz/in², S_B [ft]: W_I 0.5 → 98.2 ·
+    0.75 → 61.9 …"``; a curve that does not reach ``x`` reads "—"."""
+    stops = cursor_stops(chart)
+    name, _, unit = chart.x_label.partition(" [")
+    value = tick_label(x, list(stops[:2]) if len(stops) > 1 else [x])
+    line = Text(f"cursor at {name} {value} {unit.rstrip(']')}".rstrip(), style="bold")
+    line.append(f", {chart.y_label}: {chart.parameter.partition(' [')[0]}")
+    for k, style in enumerate(curve_styles(chart)):
+        y = value_at(style.curve, x)
+        line.append(" · " if k else " ")
+        read = ("—" if y is None or not math.isfinite(y)
+                else f"{y:,.0f}" if abs(y) >= 1000 else f"{y:.3g}")
+        line.append(f"{style.name} → {read}", style=hex_color(style.color))
+    return line

@@ -50,6 +50,7 @@ __all__ = [
     "line_style",
     "nearest_stop",
     "reading_text",
+    "round_stops",
     "value_at",
     "x_text",
 ]
@@ -258,7 +259,11 @@ def cursor_stops(chart: StudyChart) -> np.ndarray:
     """
     if chart.x_names is not None:
         return np.arange(len(chart.x_names), dtype=float)
-    lo, hi = chart_x_range(chart)
+    return round_stops(*chart_x_range(chart))
+
+
+def round_stops(lo: float, hi: float) -> np.ndarray:
+    """Round values from ``lo`` to ``hi``, a fifth of a round tick apart: a cursor's stops."""
     ticks = nice_ticks(lo, hi, _CURSOR_TICKS)
     step = (ticks[1] - ticks[0]) / _STEPS_PER_TICK if len(ticks) > 1 else (hi - lo) / 25
     first, last = math.ceil(lo / step - 1e-9), math.floor(hi / step + 1e-9)
