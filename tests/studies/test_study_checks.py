@@ -135,9 +135,10 @@ def test_what_a_study_needs_of_its_rocket():
 
 def test_a_study_command_names_the_file_not_the_rockets_title(capsys):
     bad = DATA / "worksheets" / "cannot-lift-off.toml"  # title = "Bad"
+    line = bad.read_text().splitlines().index('motor = "A8-3"') + 1  # where the motor is named
     for command in ("drag-free", "sweep", "optimize-weight", "temperature"):
         err = run_error(capsys, command, bad, *(["cd"] if command == "sweep" else []))
-        assert err.startswith(f"tr10tui: {bad}: stage[1].motor: "), err
+        assert err.startswith(f"tr10tui: {bad}, line {line}: stage[1].motor: "), err
         assert "Bad:" not in err
 
 

@@ -161,11 +161,11 @@ def study_rocket(ws, base_dir: str | Path | None = None, *, need_motor: bool = T
     """
     from tr10tui.worksheet import solve
     from tr10tui.worksheet.plausible import plausibility_problems
+    from tr10tui.worksheet.where import problems_text
 
     implausible = plausibility_problems(ws)  # before the core sees a number it cannot fly
     if implausible:
-        raise InputError(f"{ws.title}: " + "; ".join(f"{f}: {w}" for f, w in implausible),
-                         implausible[0][0])
+        raise InputError(f"{ws.title}: " + problems_text(ws, implausible), implausible[0][0])
     try:
         sol = solve(ws, base_dir=base_dir)
     except ValueError as err:  # the physics' number domain, in words (see the module)
@@ -174,7 +174,7 @@ def study_rocket(ws, base_dir: str | Path | None = None, *, need_motor: bool = T
     tolerated = set() if need_motor else {"motor", "thrust", "delay"}
     blocking = [p for p in sol.problems if p.group not in tolerated]
     if blocking:
-        raise InputError(f"{ws.title}: " + "; ".join(f"{p.field}: {p.message}" for p in blocking))
+        raise InputError(f"{ws.title}: " + problems_text(ws, blocking))
     inputs = sol.inputs
     stages = []
     if sol.ok and sol.stages:
