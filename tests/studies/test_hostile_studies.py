@@ -61,9 +61,9 @@ def test_a_title_is_shown_with_its_control_characters_visible(tmp_path, capsys, 
 
 
 def test_a_long_title_is_cut_with_its_length(tmp_path, capsys):
-    title = "x" * 5000
+    title = "x" * 1000  # the longest a worksheet file may hold (worksheet/schema.py)
     out = run_ok(capsys, "drag-free", worksheet(tmp_path, title))
-    assert out.splitlines()[0].startswith("x" * 200 + "… (5,000 characters): with and without")
+    assert out.splitlines()[0].startswith("x" * 200 + "… (1,000 characters): with and without")
 
 
 def test_a_measured_flight_s_note_is_shown_visible(tmp_path, capsys):

@@ -53,6 +53,7 @@ __all__ = [
     "MAX_MASS_KG",
     "MAX_MOTOR_FILE_BYTES",
     "MAX_NAME_CHARS",
+    "MAX_PATH_CHARS",
     "MAX_POINTS",
     "MAX_THRUST_N",
     "MAX_TIME_S",
@@ -84,6 +85,9 @@ MAX_POINTS = 10_000
 MAX_DELAY_S = 1_000
 #: Longest designation or manufacturer [characters].
 MAX_NAME_CHARS = 100
+#: Longest path taken to a motor file (or any file a worksheet names) [characters]:
+#: Linux's PATH_MAX, the longest path its system calls take.
+MAX_PATH_CHARS = 4096
 
 
 def name_problem(text: str, what: str) -> str | None:

@@ -20,13 +20,36 @@ and those the studies keep beside it::
     [experiments.cluster]          # ClusterSettings     }
     [experiments.staging]          # StagingSettings     }
 
-The schema checks types, required keys and unknown keys.  Value ranges (a
+The schema checks types, required keys, unknown keys and the length of every
+text (see "How long a text may be" below).  Value ranges (a
 negative weight, an unknown motor) are not its business: such a file loads, so
 nothing a person typed is lost, and the worksheet's checker names the problem
 in the report's words.  ``[[flights]]``, ``[studies]`` and ``[experiments]``
 load as plain data and are checked by :func:`read_flights` and
 :func:`read_settings` when a study reads them, so a typo in a study's settings
 never stops a rocket from opening (as before).
+
+How long a text may be
+-----------------------
+Every text of the file has a limit, far beyond what a person writes there, so
+that no text can grow without bound through a command's output or a study's
+work (the file itself is at most 1 MB, :data:`tr10tui.worksheet.file.MAX_FILE_BYTES`):
+
+* the title: 1,000 characters (:data:`MAX_TITLE_CHARS`; a heading shows the
+  first 200, :data:`tr10tui.studies.tables.TITLE_CHARS`);
+* a name: 200 characters (:data:`MAX_NAME_CHARS`, twice a motor file's longest
+  designation, :data:`tr10tui.catalog.motor_limits.MAX_NAME_CHARS`, so a motor
+  file's name with a delay always fits): a stage's motor and manufacturer, the
+  body tube, the motor data set, a flight's tracking method, a sweep's input,
+  the staging study's motors, OpenRocket's configuration and simulation, a
+  practice entry;
+* a path: 4,096 characters (:data:`tr10tui.catalog.motor_limits.MAX_PATH_CHARS`,
+  Linux's PATH_MAX): a stage's motor_file, a flight's log, OpenRocket's design file;
+* a flight's note: 2,000 characters (:data:`MAX_NOTE_CHARS`, a paragraph).
+
+A text over its limit is refused like every other schema error, naming the
+file, the line and the key: ``t.toml, line 3: title: is longer than 1,000
+characters (it has 10,000)``.
 
 A refusal is a :class:`Problem`: the exact key path (``("stage", 1,
 "count")``, 0-based index, from which :mod:`.toml_text` finds the line) and
@@ -43,6 +66,7 @@ from typing import Annotated, Any, Literal
 
 import msgspec
 
+from tr10tui.catalog.motor_limits import MAX_PATH_CHARS
 from tr10tui.errors import InputError
 from tr10tui.worksheet.limits import MAX_STAGES
 from tr10tui.worksheet.model import (
@@ -63,6 +87,9 @@ from tr10tui.worksheet.schema_words import (
 
 __all__ = [
     "FORMAT",
+    "MAX_NAME_CHARS",
+    "MAX_NOTE_CHARS",
+    "MAX_TITLE_CHARS",
     "SETTINGS_TABLES",
     "VERSION",
     "ClusterSettings",
@@ -94,6 +121,16 @@ VERSION = 1
 
 #: A number that is not NaN or infinite (the studies' settings and flights).
 FiniteNumber = Annotated[float, msgspec.Meta(ge=-sys.float_info.max, le=sys.float_info.max)]
+#: Longest title [characters].
+MAX_TITLE_CHARS = 1_000
+#: Longest name: a motor, a maker, a body tube, a setting's choice [characters].
+MAX_NAME_CHARS = 200
+#: Longest note of a measured flight [characters].
+MAX_NOTE_CHARS = 2_000
+Title = Annotated[str, msgspec.Meta(max_length=MAX_TITLE_CHARS)]
+Name = Annotated[str, msgspec.Meta(max_length=MAX_NAME_CHARS)]
+PathText = Annotated[str, msgspec.Meta(max_length=MAX_PATH_CHARS)]
+Note = Annotated[str, msgspec.Meta(max_length=MAX_NOTE_CHARS)]
 #: TOML integers are 64-bit (TOML 1.0, "Integer"); tomllib reads any size.
 _INT64 = (-(2**63), 2**63 - 1)
 
@@ -112,7 +149,7 @@ class FileHeader(_Table):
 class RocketTable(_Table, kw_only=True):
     """``[rocket]``: the airframe [oz, in, unitless, in²]."""
 
-    body_tube: str | None = None
+    body_tube: Name | None = None
     diameter_in: float | None = None
     empty_weight_oz: float
     cd: float | None = None
@@ -137,15 +174,15 @@ class SiteTable(_Table):
 class StageTable(_Table):
     """``[[stage]]``: one stage, a designation or a RASP file, its maker, and overrides [oz, s]."""
 
-    motor: str | None = None
-    manufacturer: str | None = None
+    motor: Name | None = None
+    manufacturer: Name | None = None
     count: int | float = 1
     airframe_oz: float | None = None
     motor_weight_oz: float | None = None
     propellant_oz: float | None = None
     thrust_oz: float | None = None
     burn_s: float | None = None
-    motor_file: str | None = None
+    motor_file: PathText | None = None
     delay_s: float | None = None
 
     def __post_init__(self):
@@ -166,7 +203,8 @@ ReportTable = msgspec.defstruct(
 #: (report units, the unit in the key's name) for the others.
 OpenRocketTable = msgspec.defstruct(
     "OpenRocketTable",
-    [(key, (str if key in OPENROCKET_TEXT_KEYS else FiniteNumber) | None, None)
+    [(key, ((PathText if key == "file" else Name) if key in OPENROCKET_TEXT_KEYS
+            else FiniteNumber) | None, None)
      for key in OPENROCKET_KEYS],
     bases=(_Table,), module=__name__)
 #: A ``[practice]`` answer's key: the step ("7", "4.2") and the result ("apogee_ft").
@@ -185,7 +223,7 @@ class PracticeTable(_Table):
     report_readings: Count = 0
     shown: Count = 0
     answers: dict[str, float] | None = None
-    revealed: list[str] | None = None
+    revealed: list[Name] | None = None
 
     def __post_init__(self):
         for key in (*(self.answers or ()), *(self.revealed or ())):
@@ -200,10 +238,10 @@ class PracticeTable(_Table):
 class WorksheetFile(FileHeader, kw_only=True):
     """A whole worksheet file.  The studies' tables are kept as plain data here."""
 
-    title: str = "Untitled rocket"
+    title: Title = "Untitled rocket"
     #: The motor data set: "current" or "report" (checked by the worksheet's checker, so an
     #: unknown name still loads and is named there); None: not given ("current").
-    motor_data: str | None = None
+    motor_data: Name | None = None
     rocket: RocketTable
     site: SiteTable = msgspec.field(default_factory=SiteTable)
     stage: list[StageTable]
@@ -223,9 +261,9 @@ class FlightTable(_Table):
     time_s: FiniteNumber | None = None  #: lift-off to apogee, t_b + t_c
     ejection_time_s: FiniteNumber | None = None  #: lift-off to ejection
     temperature_f: FiniteNumber | None = None
-    note: str = ""
-    log: str | None = None  #: the altimeter's log, relative to the worksheet's folder
-    tracking: str | None = None  #: "single", "azimuth" or "in-line"
+    note: Note = ""
+    log: PathText | None = None  #: the altimeter's log, relative to the worksheet's folder
+    tracking: Name | None = None  #: "single", "azimuth" or "in-line"
     distance_ft: FiniteNumber | None = None
     elevation_deg: FiniteNumber | None = None
     baseline_ft: FiniteNumber | None = None
@@ -252,7 +290,7 @@ class RankMotorsSettings(_Table):
 class SweepSettings(_Table):
     """``[studies.sweep]``: the swept input, its range and points, the stage (1-based)."""
 
-    parameter: str | None = None
+    parameter: Name | None = None
     start: FiniteNumber | None = None
     stop: FiniteNumber | None = None
     points: int | None = None
@@ -269,8 +307,8 @@ class ClusterSettings(_Table):
 class StagingSettings(_Table):
     """``[experiments.staging]``: the two motors and the two airframes [oz]."""
 
-    lower: str | None = None
-    top: str | None = None
+    lower: Name | None = None
+    top: Name | None = None
     airframe_oz: tuple[FiniteNumber, FiniteNumber] | None = None
 
 

@@ -87,6 +87,7 @@ _PART = re.compile(r"\.(\w+)|\[(\d+)\]|\[\.\.\.\]")
 _UNKNOWN = re.compile(r"(?s)Object contains unknown field `(?P<key>.*)`")
 _REQUIRED = re.compile(r"(?s)Object missing required field `(?P<key>.*)`")
 _TYPE = re.compile(r"Expected `|Invalid enum value|Number out of range")
+_TOO_LONG = re.compile(r"Expected `str` of length <= (?P<limit>[0-9]+)")
 
 
 def _explain(text: str, raw, kind, base: tuple, missing: dict) -> Problem:
@@ -103,6 +104,9 @@ def _explain(text: str, raw, kind, base: tuple, missing: dict) -> Problem:
         cls = getattr(info, "cls", None)
         words = missing.get((_declaring(cls, m["key"]), m["key"]), f"the key {m['key']} is missing")
         return Problem(path, words)
+    if (m := _TOO_LONG.fullmatch(what)) and isinstance(value := _value_at(raw, rel), str):
+        return Problem(path, f"is longer than {int(m['limit']):,} characters "
+                             f"(it has {len(value):,})")
     if _TYPE.match(what) and info is not None:
         return Problem(path, f"must be {_words(info, path)}, not {_shown(_value_at(raw, rel))}")
     return Problem(path, what)  # a __post_init__'s own words
