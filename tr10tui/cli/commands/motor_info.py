@@ -1,10 +1,15 @@
-"""``tr10tui motor-info FILE.eng [--json]``: what a RASP thrust-curve file holds."""
+"""``tr10tui motor-info FILE.eng [--json]``: what a RASP thrust-curve file holds.
+
+The file's name and the motors' names are shown with their control characters made
+visible (:func:`tr10tui.textsafe.visible`): a name cannot send an escape to the terminal.
+"""
 
 import json
 
 from tr10tui.catalog.eng import find_motor, read_eng
 from tr10tui.cli.commands import BY_NAME
 from tr10tui.cli.output import prose
+from tr10tui.textsafe import visible
 
 NAME = "motor-info"
 HELP = BY_NAME[NAME].help
@@ -53,7 +58,7 @@ def _delays(motor) -> str:
 def _block(motor) -> str:
     return "\n".join(
         [
-            f"{motor.designation}  ({motor.manufacturer}), class {motor.impulse_class}, "
+            f"{visible(motor.designation)}  ({visible(motor.manufacturer)}), class {motor.impulse_class}, "
             f"{motor.diameter_mm:g} x {motor.length_mm:g} mm, delays {_delays(motor)}",
             f"  total impulse   {motor.total_impulse_ns:8.3f} N-s",
             f"  burn time       {motor.burn_s:8.3f} s",
@@ -74,7 +79,7 @@ def _table(motors) -> str:
     rows = [head, "-" * len(head)]
     for m in motors:
         rows.append(
-            f"{m.designation:<10} {m.manufacturer:<7} {m.impulse_class:>5} "
+            f"{visible(m.designation):<10} {visible(m.manufacturer):<7} {m.impulse_class:>5} "
             f"{m.total_impulse_ns:9.3f} {m.burn_s:7.3f} {m.average_thrust_oz:8.2f} "
             f"{m.peak_thrust_oz:8.2f} {m.propellant_oz:8.3f} {m.weight_oz:8.3f}  {_delays(m)}"
         )
@@ -90,9 +95,9 @@ def run(args) -> int:
         print(json.dumps(data[0] if len(data) == 1 else data, indent=2))
         return 0
     if len(motors) == 1:
-        prose(f"{args.file}:")
+        prose(f"{visible(args.file, limit=400)}:")
         print(_block(motors[0]))
     else:
-        prose(f"{args.file}: {len(motors)} motors")
+        prose(f"{visible(args.file, limit=400)}: {len(motors)} motors")
         print(_table(motors))
     return 0

@@ -15,6 +15,7 @@ from tr10tui.catalog.no_longer_made import no_longer_made
 from tr10tui.cli.commands import BY_NAME
 from tr10tui.cli.commands._common import number
 from tr10tui.cli.output import prose
+from tr10tui.textsafe import visible
 from tr10tui.units import G_PER_OZ, OZF_PER_N
 
 NAME = "motors"
@@ -293,7 +294,7 @@ def _run_user(args) -> int:
         data = {"folder": str(folder), "motors": records, "errors": errors}
         print(json.dumps(data, indent=2, ensure_ascii=False))
         return 0
-    prose(f"Your motor folder: {folder}  (set {ENV_VAR} to use another)")
+    prose(f"Your motor folder: {visible(folder, limit=400)}  (set {ENV_VAR} to use another)")
     if not found:
         state = "" if folder.is_dir() else " (it does not exist yet: create it)"
         prose(f"No motors there{state}. Put RASP .eng thrust-curve files from thrustcurve.org in it.")
@@ -303,7 +304,7 @@ def _run_user(args) -> int:
         prose(f"{len(found)} motor{'s' if len(found) != 1 else ''} in {files} "
               f"file{'s' if files != 1 else ''}.")
     for error in errors:
-        prose(f"left out: {error}")
+        prose(f"left out: {visible(error, limit=None)}")  # already visible: a second look
     return 0
 
 
@@ -312,15 +313,15 @@ def format_user_table(found) -> str:
     rows = [("motor", "maker", "class", "T oz", "t_b s", "W_p oz", "weight oz", "delays", "file")]
     for path, m in found:
         rows.append((
-            m.designation,
-            m.manufacturer,
+            visible(m.designation),
+            visible(m.manufacturer),
             m.impulse_class,
             f"{m.average_thrust_oz:.2f}",
             f"{m.burn_s:.2f}",
             f"{m.propellant_oz:.4f}",
             f"{m.weight_oz:.2f}",
             m.delay_text + (" (plugged)" if m.plugged else ""),
-            path.name,
+            visible(path.name),
         ))
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     numeric = {3, 4, 5, 6}
