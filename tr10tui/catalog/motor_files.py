@@ -21,8 +21,10 @@ A worksheet is a file anyone can hand over, so what it names is read only from
   current folder for a worksheet that has no file yet);
 * the user's motor folder (:func:`tr10tui.catalog.user_folder.user_motor_dir`:
   ``$TR10TUI_MOTOR_DIR``, or the platform's user data folder), and below it;
-* any further folder the caller names (``extra_dirs``: one the user named on
-  the command line).
+* the folders the user named on the command line (``--motor-dir DIR``, which
+  the command line passes to :func:`named_motor_dirs` around the command it
+  runs), and below them;
+* any further folder the caller names (``extra_dirs``).
 
 The test is made on the *resolved* path (``os.path.realpath``: ``..`` and
 symbolic links followed), before the file is opened: ``../../etc/passwd``, an
@@ -42,27 +44,31 @@ edit) does not re-read them.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from pathlib import Path
 
 from tr10tui.catalog import eng, motorfile
-from tr10tui.catalog.motor_limits import MAX_MOTOR_FILE_BYTES, read_regular_bytes
+from tr10tui.catalog.motor_limits import MAX_MOTOR_FILE_BYTES, MAX_PATH_CHARS, read_regular_bytes
 from tr10tui.errors import CatalogError
 from tr10tui.textsafe import visible
 
 __all__ = [
+    "MAX_PATH_CHARS",
     "SYSTEM_FOLDERS",
     "checked_motor_file",
     "motor_file_path",
     "motor_folders",
+    "named_motor_dirs",
     "read_motor_file",
     "stage_motor",
 ]
 
 #: Folders never read from, wherever the worksheet is (POSIX).
 SYSTEM_FOLDERS = ("/proc", "/sys", "/dev")
-#: Longest ``motor_file`` text taken as a path [characters] (Linux's PATH_MAX).
-MAX_PATH_CHARS = 4096
+
+#: The folders the user named on the command line (see :func:`named_motor_dirs`).
+_NAMED: tuple[Path, ...] = ()
 
 _CACHE: dict[str, tuple[tuple[int, int, int, int], list]] = {}
 _CACHE_SIZE = 64
@@ -88,6 +94,29 @@ def motor_file_path(motor_file, base_dir=None) -> Path:
     return path
 
 
+@contextlib.contextmanager
+def named_motor_dirs(dirs):
+    """While the block runs, motor files may also be read from ``dirs`` (and below them).
+
+    The command line's ``--motor-dir DIR`` (repeatable): the folders a user
+    names for the worksheets of one command, or of one workbook session.  Each
+    is taken as written (``~`` expanded, a relative path from the current
+    folder) and resolved when a motor file is checked; the folders named before
+    are restored when the block ends.
+
+    Parameters
+    ----------
+    dirs : iterable of path
+    """
+    global _NAMED
+    before = _NAMED
+    _NAMED = (*before, *(Path(os.fspath(d)).expanduser().absolute() for d in dirs))
+    try:
+        yield _NAMED
+    finally:
+        _NAMED = before
+
+
 def motor_folders(base_dir=None, extra_dirs=()) -> tuple[Path, ...]:
     """The folders a motor file may be read from (see the module docstring), resolved.
 
@@ -96,12 +125,12 @@ def motor_folders(base_dir=None, extra_dirs=()) -> tuple[Path, ...]:
     base_dir : path, optional
         The worksheet's folder; the current folder when None.
     extra_dirs : iterable of path
-        Further folders the user named.
+        Further folders the caller names (beside those of :func:`named_motor_dirs`).
     """
     from tr10tui.catalog.user_folder import user_motor_dir
 
     folders = [Path(base_dir) if base_dir is not None else Path.cwd(), user_motor_dir()]
-    folders += [Path(os.fspath(d)).expanduser() for d in extra_dirs]
+    folders += [*_NAMED, *(Path(os.fspath(d)).expanduser() for d in extra_dirs)]
     out = []
     for folder in folders:
         real = Path(os.path.realpath(folder))
@@ -144,13 +173,21 @@ def checked_motor_file(motor_file, base_dir=None, extra_dirs=()) -> Path:
                                               "a motor file")
     folders = motor_folders(base_dir, extra_dirs)
     if not any(_inside(real, str(folder)) for folder in folders):
-        where = " and ".join(visible(str(f), limit=200) for f in folders[:2])
         raise eng.EngFileError(
             shown,
-            f"is outside the folders a worksheet's motor files are read from ({where}); "
-            "put the file beside the worksheet, or set TR10TUI_MOTOR_DIR to its folder",
+            f"is outside the folders a worksheet's motor files are read from "
+            f"({_folders_text(folders)}); put the file beside the worksheet, or set "
+            "TR10TUI_MOTOR_DIR to its folder, or name its folder with --motor-dir",
         )
     return Path(real)
+
+
+def _folders_text(folders, most: int = 4) -> str:
+    """The folders in words: ``"A and B"``, ``"A, B, C and D"``, ``"A, B, C, D and 3 more"``."""
+    names = [visible(str(f), limit=200) for f in folders[:most]]
+    if len(folders) > most:
+        return ", ".join(names) + f" and {len(folders) - most} more"
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
 def read_motor_file(path, shown=None) -> list:

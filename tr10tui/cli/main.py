@@ -28,6 +28,7 @@ import sys
 import warnings
 from pathlib import Path
 
+from tr10tui.cli.options import add_motor_dir, motor_dirs
 from tr10tui.errors import Tr10Error
 from tr10tui.textsafe import visible
 
@@ -71,6 +72,7 @@ def _app_parser(commands) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("file", nargs="?", help="a saved worksheet (.toml) to open")
+    add_motor_dir(parser)
     parser.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     return parser
 
@@ -159,7 +161,8 @@ def _dispatch(argv, doing: _Doing) -> int:
         module.add_arguments(parser)
         args = parser.parse_args(argv[1:])
         doing.ran(module.NAME, args)
-        return module.run(args)
+        with motor_dirs(args):  # --motor-dir, where a command has it
+            return module.run(args)
     first = argv[0] if argv else ""
     if first and not first.startswith("-") and not first.endswith(".toml") \
             and not _exists(first):
@@ -170,7 +173,8 @@ def _dispatch(argv, doing: _Doing) -> int:
                      f"commands: {', '.join(BY_NAME)}")
     args = _app_parser(COMMANDS).parse_args(argv)
     doing.ran("the workbook", args)
-    return _run_app(args.file)
+    with motor_dirs(args):
+        return _run_app(args.file)
 
 
 def _exists(text: str) -> bool:

@@ -21,6 +21,7 @@ import json
 import math
 from pathlib import Path
 
+from tr10tui.cli.options import add_worksheet_file
 from tr10tui.cli.output import prose
 from tr10tui.errors import InputError
 from tr10tui.studies.limits import MAX_FLIGHTS, MAX_POINTS
@@ -28,6 +29,7 @@ from tr10tui.studies.settings import settings
 from tr10tui.studies.tables import title_text
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import load
+from tr10tui.worksheet.where import in_file
 
 #: Most rows a command computes for a table (temperatures, payloads): a sweep's most.
 MAX_ROWS = MAX_POINTS
@@ -72,7 +74,8 @@ def read_flights(ws) -> list:
 
 
 def add_file(parser) -> None:
-    parser.add_argument("file", help="a worksheet file (.toml)")
+    """The worksheet FILE and ``--motor-dir`` (:func:`tr10tui.cli.options.add_worksheet_file`)."""
+    add_worksheet_file(parser)
 
 
 def add_json(parser) -> None:
@@ -93,7 +96,7 @@ def file_errors(path, title: str | None = None):
         message = str(err)
         if title and message.startswith(f"{title}: "):
             message = message[len(title) + 2:]
-        raise InputError(f"{path}: {message}", err.field) from None
+        raise InputError(in_file(path, message), err.field) from None
 
 
 def load_rocket(path, *, need_motor=True):

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from tr10tui.cli.commands import BY_NAME
+from tr10tui.cli.options import add_motor_dir
 from tr10tui.errors import InputError
 from tr10tui.figures import charts
 from tr10tui.worksheet import load, solve
@@ -20,6 +21,7 @@ HELP = BY_NAME[NAME].help
 def add_arguments(parser) -> None:
     parser.add_argument("key", help="the figure: 1 (or 9), 2, 2A ... 10B, 11A, 11B")
     parser.add_argument("file", nargs="?", help="a worksheet whose operating point to mark")
+    add_motor_dir(parser)
     parser.add_argument("--against", choices=("beta", "weight"), default="beta",
                         help="x axis of figures 2A-10B: β_t (the report's, default) or W_I")
     parser.add_argument("--tui", action="store_true", help="show it in a window (escape quits)")

@@ -13,6 +13,7 @@ from pathlib import Path
 
 from tr10tui.cli.commands import BY_NAME
 from tr10tui.cli.commands._write import check_readable, check_target, write_text
+from tr10tui.cli.options import add_worksheet_file
 from tr10tui.pages import PAPERS, key_page, solution_page
 from tr10tui.pages.text import visible
 from tr10tui.worksheet import load, solve
@@ -22,7 +23,7 @@ HELP = BY_NAME[NAME].help
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", help="a worksheet file (.toml)")
+    add_worksheet_file(parser)
     side = parser.add_mutually_exclusive_group()
     side.add_argument("--blank", action="store_true",
                       help="the work area (A): results blank, ruled answer space")

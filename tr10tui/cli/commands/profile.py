@@ -29,10 +29,12 @@ from pathlib import Path
 
 from tr10tui.cli.commands import BY_NAME
 from tr10tui.cli.commands._common import whole
+from tr10tui.cli.options import add_worksheet_file
 from tr10tui.errors import InputError, Tr10Error
 from tr10tui.studies.profile import DEFAULT_STEP_S, PROFILE_MODELS, profile_of
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import load, solve
+from tr10tui.worksheet.where import file_problems
 
 NAME = "profile"
 HELP = BY_NAME[NAME].help
@@ -50,7 +52,7 @@ def _step(text: str) -> float:
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", help="a worksheet file (.toml)")
+    add_worksheet_file(parser)
     out = parser.add_mutually_exclusive_group()
     out.add_argument("--csv", action="store_true",
                      help="write t_s,altitude_ft,velocity_fps,acceleration_g,drag_oz,phase to stdout")
@@ -76,7 +78,7 @@ def _solution(path: Path):
     ws = load(path)
     sol = solve(ws, base_dir=path.parent)
     if not sol.ok:
-        raise InputError(f"{path}: " + "; ".join(f"{p.field}: {p.message}" for p in sol.problems))
+        raise InputError(file_problems(path, ws, sol.problems))
     return sol
 
 

@@ -5,6 +5,7 @@ import sys
 from pathlib import Path
 
 from tr10tui.cli.commands import BY_NAME
+from tr10tui.cli.options import add_worksheet_file
 from tr10tui.errors import InputError
 from tr10tui.studies.ledger import ledger
 from tr10tui.studies.openrocket_compare import compare
@@ -12,6 +13,7 @@ from tr10tui.worksheet import load, solve
 from tr10tui.worksheet.curve_flight import thrust_curve_flight
 from tr10tui.worksheet.page import page_lines, to_markdown
 from tr10tui.worksheet.verdict import VerdictKind
+from tr10tui.worksheet.where import file_problems
 
 NAME = "solve"
 HELP = BY_NAME[NAME].help
@@ -40,7 +42,7 @@ VERDICT_STYLES = {
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("file", help="a worksheet file (.toml)")
+    add_worksheet_file(parser)
     group = parser.add_mutually_exclusive_group()
     group.add_argument("--json", action="store_true", help="print the results as one JSON object")
     group.add_argument("--markdown", action="store_true", help="print the solution page as Markdown")
@@ -51,7 +53,7 @@ def run(args) -> int:
     ws = load(path)
     sol = solve(ws, base_dir=path.parent)
     if not sol.ok:
-        raise InputError(f"{path}: " + "; ".join(f"{p.field}: {p.message}" for p in sol.problems))
+        raise InputError(file_problems(path, ws, sol.problems))
     curve = thrust_curve_flight(sol, base_dir=path.parent)  # None unless every stage has a curve
     costs = ledger(sol, base_dir=path.parent)  # what each of TR-10's assumptions costs
     beside = compare(sol, costs, base_dir=path.parent)  # None without an [openrocket] table
