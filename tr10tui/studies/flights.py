@@ -36,6 +36,7 @@ numpy only (here: the standard library and :mod:`tr10tui.flightlog.tracking`).
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath, PureWindowsPath
@@ -103,12 +104,17 @@ class Tracking:
         Raises
         ------
         tr10tui.errors.InputError
-            An angle or length the reduction refuses, in its words.
+            An angle or length the reduction refuses, in its words, or readings
+            whose altitude overflows (no finite number).
         """
         try:
-            return _REDUCE[self.method](*(value for _, value in self.readings))
+            result = _REDUCE[self.method](*(value for _, value in self.readings))
         except ValueError as err:
             raise InputError(f"the {self.method} tracking: {err}", "tracking") from None
+        if not math.isfinite(result.altitude_ft):  # a length near the float's end overflows
+            raise InputError(f"the {self.method} tracking: these readings give no finite "
+                             "altitude (check the distance or baseline)", "tracking")
+        return result
 
 
 @dataclass(frozen=True)
