@@ -1,8 +1,12 @@
 """Experiment 2 on screen: record flights, solve each for C_D, Figures 12 and 13 with the flights.
 
-A flight is typed (its apogee and/or time to apogee), or read from an altimeter's log
+A flight is typed (its apogee and/or time to apogee), read from an altimeter's log
 ("Add log": :func:`tr10tui.studies.flights.flight_from_log`, the log inside the
-worksheet's folder); the table says where each came from (typed, log, tracking).
+worksheet's folder), or reduced from tracking stations' angles ("Add tracked flight":
+:func:`tr10tui.studies.flights.flight_from_tracking`, TR-3's reductions, the same
+[[flights]] entry as ``tr10tui flights FILE --add-tracking``; a two-station track
+whose answers differ by more than 10 % is refused in words unless "keep an open
+track" is ticked); the table says where each came from (typed, log, tracking).
 When flights have logs, the C_D that best fits each log's whole coast is shown too
 (:func:`tr10tui.studies.trace_fit.fit_trace` with the numerical prediction,
 :func:`tr10tui.studies.measure_cd.measure_cd_traces`), beside TR-10's one-number C_Ds.
@@ -16,8 +20,8 @@ from rich.text import Text
 from textual import on
 from textual.app import ComposeResult
 from textual.binding import Binding
-from textual.containers import Grid, Horizontal
-from textual.widgets import Button, DataTable, Input, Static
+from textual.containers import Grid, Horizontal, VerticalScroll
+from textual.widgets import Button, Checkbox, DataTable, Input, Select, Static
 
 from tr10tui.app.studies.base import StudyScreen, field, number_input, reset_table
 from tr10tui.app.studies.plot import StudyPlot
@@ -26,8 +30,10 @@ from tr10tui.plots.study_curves import Curve, Mark, StudyChart
 from tr10tui.plots.style import GUIDE, OWN, POINT, POINT_MARKER, hex_color
 from tr10tui.studies.checks import require_single_stage
 from tr10tui.studies.flights import (
+    TRACKING_KEYS,
     FlightRecord,
     flight_from_log,
+    flight_from_tracking,
     flights_from_table,
     flights_to_table,
     log_path,
@@ -41,6 +47,36 @@ __all__ = ["MeasureCdScreen", "flight_source"]
 _FIELDS = ("flight-apogee", "flight-time", "flight-temperature", "flight-note")
 #: The prediction the logs' traces are fitted by (the real curve through the atmosphere).
 TRACE_METHOD = "numerical"
+#: The tracking methods in words, as the form offers them (:data:`TRACKING_KEYS`' keys).
+TRACKING_WORDS = {"single": "one station (elevation)", "azimuth": "two stations (azimuth)",
+                  "in-line": "two stations in line"}
+#: Each tracking reading typed in the form: (input, label, name in words, unit, top of range).
+#: same_side is the in-line form's choice (#track-side), not a number.
+TRACKING_INPUTS = {
+    "distance_ft": ("track-distance", "distance to the pad [ft]",
+                    "the distance from the station to the pad", "feet", None),
+    "elevation_deg": ("track-elevation", "elevation angle [deg]", "the elevation angle",
+                      "degrees", 90),
+    "baseline_ft": ("track-baseline", "baseline [ft]", "the baseline between the stations",
+                    "feet", None),
+    "elevation1_deg": ("track-elevation1", "station 1 elevation [deg]",
+                       "station 1's elevation angle", "degrees", 90),
+    "azimuth1_deg": ("track-azimuth1", "station 1 azimuth [deg]",
+                     "station 1's azimuth from the baseline", "degrees", 180),
+    "elevation2_deg": ("track-elevation2", "station 2 elevation [deg]",
+                       "station 2's elevation angle", "degrees", 90),
+    "azimuth2_deg": ("track-azimuth2", "station 2 azimuth [deg]",
+                     "station 2's azimuth from the baseline", "degrees", 180),
+}
+#: Where the rocket was, for two stations in line (the value: same_side).
+SIDE_WORDS = {"between": ("between the stations", False),
+              "same-side": ("beyond both (same side)", True)}
+
+
+def _blank_ok(entry: Input) -> Input:
+    """A number field that may stay empty (not marked invalid once a flight is added)."""
+    entry.valid_empty = True
+    return entry
 
 
 def flight_source(flight: FlightRecord) -> str:
@@ -86,14 +122,19 @@ class MeasureCdScreen(StudyScreen):
         return Path(self.base_dir) if self.base_dir is not None else Path.cwd()
 
     def compose_body(self) -> ComposeResult:
+        # One scrolling column: the tracking fields may not leave the plots their room at 80x24.
+        with VerticalScroll(id="cd-body"):
+            yield from self._compose_column()
+
+    def _compose_column(self) -> ComposeResult:
         site = f"{self.rocket.site_temperature_f:g} (site)"
         with Grid(classes="study-form"):
             yield field("measured apogee [ft]",
-                        number_input("flight-apogee", placeholder="e.g. 520", minimum=0))
+                        _blank_ok(number_input("flight-apogee", placeholder="e.g. 520", minimum=0)))
             yield field("time to apogee [s]",
-                        number_input("flight-time", placeholder="t_b + t_c", minimum=0))
+                        _blank_ok(number_input("flight-time", placeholder="t_b + t_c", minimum=0)))
             yield field("launch temperature [°F]",
-                        number_input("flight-temperature", placeholder=site))
+                        _blank_ok(number_input("flight-temperature", placeholder=site)))
             yield field("note", Input(placeholder="wind, tracking …", id="flight-note",
                                       compact=True))
             yield Button("Add flight", id="add-flight", compact=True)
@@ -101,6 +142,7 @@ class MeasureCdScreen(StudyScreen):
                              Input(placeholder="file in the worksheet's folder", id="flight-log",
                                    compact=True),
                              Button("Add log", id="add-log", compact=True), classes="field")
+        yield from self._compose_tracking()
         error = Static("", id="flight-error", classes="form-error")
         error.display = False
         yield error
@@ -110,6 +152,53 @@ class MeasureCdScreen(StudyScreen):
             yield StudyPlot(id="cd-apogee-plot")
             yield StudyPlot(id="cd-time-plot")
         yield Static(id="study-reading", classes="study-reading")
+
+    def _compose_tracking(self) -> ComposeResult:
+        """The tracking stations' form: the method, then only the readings it takes (none
+        until a method is picked: :meth:`_show_tracking_fields`)."""
+        hidden = [field("the rocket", Select([(w, k) for k, (w, _s) in SIDE_WORDS.items()],
+                                             value="between", allow_blank=False,
+                                             id="track-side", compact=True)),
+                  Checkbox("keep an open track", id="track-keep-open", compact=True),
+                  *(field(label, _blank_ok(number_input(input_id, minimum=0, maximum=top)))
+                    for input_id, label, _name, _unit, top in TRACKING_INPUTS.values()),
+                  Button("Add tracked flight", id="add-tracking", compact=True)]
+        with Grid(classes="study-form", id="tracking-form"):
+            yield field("tracking", Select([(w, m) for m, w in TRACKING_WORDS.items()],
+                                           prompt="none (angles)", id="track-method",
+                                           compact=True))
+            for widget in hidden:
+                widget.display = False
+                yield widget
+        said = Static("", id="track-said", classes="study-text")
+        said.display = False
+        yield said
+
+    @on(Select.Changed, "#track-method")
+    def _method_changed(self, event: Select.Changed) -> None:
+        self._show_tracking_fields()
+        first = self._tracking_ids()
+        if first and self.focused is event.select:  # picked: its first reading is next
+            self.query_one(f"#{first[0]}", Input).focus()
+
+    def _tracking_method(self) -> str | None:
+        value = self.query_one("#track-method", Select).value
+        return value if value in TRACKING_KEYS else None
+
+    def _tracking_ids(self) -> list[str]:
+        """The inputs of the method picked, in :data:`TRACKING_KEYS` order."""
+        method = self._tracking_method()
+        return [TRACKING_INPUTS[k][0] for k in TRACKING_KEYS.get(method, ()) if k != "same_side"]
+
+    def _show_tracking_fields(self) -> None:
+        """Only the readings the picked method takes (nothing but the choice before one is)."""
+        method = self._tracking_method()
+        shown = set(self._tracking_ids())
+        for _key, (input_id, *_rest) in TRACKING_INPUTS.items():
+            self.query_one(f"#{input_id}", Input).parent.display = input_id in shown
+        self.query_one("#track-side", Select).parent.display = method == "in-line"
+        self.query_one("#track-keep-open", Checkbox).display = method == "azimuth"
+        self.query_one("#add-tracking", Button).display = method is not None
 
     def compute(self) -> None:
         require_single_stage(self.rocket, WHAT)
@@ -289,13 +378,62 @@ class MeasureCdScreen(StudyScreen):
 
         self._add(logged, ("flight-log", "flight-note", "flight-temperature"))
 
-    def _add(self, make, cleared, focus=None) -> None:
+    @on(Input.Submitted, ", ".join(f"#{i}" for i, *_r in TRACKING_INPUTS.values()))
+    @on(Button.Pressed, "#add-tracking")
+    def action_add_tracking(self) -> None:
+        """Add the flight the tracking stations' angles give (the time to apogee, launch
+        temperature and note typed above go with it); the stations' positions stay for
+        the next flight, and the focus goes to its first angle."""
+        method = self._tracking_method()
+        if method is None:
+            return
+        found = []
+
+        def tracked() -> FlightRecord:
+            if self.query_one("#flight-apogee", Input).value.strip():
+                raise InputError("a tracked flight's apogee comes from its angles: empty the "
+                                 "measured apogee field (or Add flight to record it as typed)")
+            readings = {}
+            for key in TRACKING_KEYS[method]:
+                if key == "same_side":
+                    readings[key] = SIDE_WORDS[self.query_one("#track-side", Select).value][1]
+                    continue
+                input_id, _label, name, unit, _top = TRACKING_INPUTS[key]
+                readings[key] = self.read_number(input_id, name, unit)
+                if readings[key] is None:
+                    raise InputError(f"enter {name} ({TRACKING_WORDS[method]})")
+            flight, result = flight_from_tracking(
+                method, readings,
+                time_s=self.read_number("flight-time", "the time to apogee", "s"),
+                temperature_f=self.read_number("flight-temperature", "the launch temperature",
+                                               "°F"),
+                note=self.query_one("#flight-note", Input).value.strip(),
+                keep_open=self.query_one("#track-keep-open", Checkbox).value)
+            found.append(result)
+            return flight
+
+        angles = [i for i in self._tracking_ids() if i not in ("track-distance", "track-baseline")]
+        flight = self._add(tracked, [*angles, "flight-time", "flight-temperature", "flight-note"],
+                           focus=angles[0])
+        if flight is not None:
+            result = found[0]
+            words = Text(f"Added flight {len(self.flights)}: {flight.apogee_ft:g} ft from "
+                         f"{result.method}" + (f" (closure {result.closure_percent:.1f} %)"
+                                               if result.closed else ""))
+            for w in result.warnings:
+                words.append(f"\n⚠ {w}", style="yellow")
+            said = self.query_one("#track-said", Static)
+            said.update(words)
+            said.display = True
+
+    def _add(self, make, cleared, focus=None) -> FlightRecord | None:
         """Add the flight ``make()`` reads from the form, once Experiment 2 can use it:
         a refusal is shown under the form and nothing is added; the fields ``cleared``
-        are emptied and ``focus`` takes the focus."""
+        are emptied and ``focus`` takes the focus.  The flight added, or None."""
         error = self.query_one("#flight-error", Static)
         if self.rocket is None:
-            return
+            return None
+        self.query_one("#track-said", Static).display = False  # the last tracked flight's words
         try:
             flight = make()
             trial = measure_cd(self.rocket, [flight])
@@ -306,7 +444,7 @@ class MeasureCdScreen(StudyScreen):
         except Tr10Error as err:
             error.update(f"Not added: {err}")
             error.display = True
-            return
+            return None
         error.update("")
         error.display = False
         self.flights.append(flight)
@@ -315,6 +453,7 @@ class MeasureCdScreen(StudyScreen):
         if focus is not None:
             self.query_one(f"#{focus}", Input).focus()
         self._flights_changed()
+        return flight
 
     def action_delete_flight(self) -> None:
         table = self.query_one("#flights", DataTable)
