@@ -91,6 +91,11 @@ TRACKING_AGREEMENT_FT = 0.5
 MAX_LOG_PATH = 1000
 
 
+#: The tracking methods in words, as a refusal names them.
+_METHOD_WORDS = {"single": "one station (elevation only)", "azimuth": "two stations (azimuth)",
+                 "in-line": "two stations in line"}
+
+
 @dataclass(frozen=True)
 class Tracking:
     """A tracking reading: the method and its readings (:data:`TRACKING_KEYS`)."""
@@ -107,13 +112,14 @@ class Tracking:
             An angle or length the reduction refuses, in its words, or readings
             whose altitude overflows (no finite number).
         """
+        method = _METHOD_WORDS[self.method]
         try:
             result = _REDUCE[self.method](*(value for _, value in self.readings))
         except ValueError as err:
-            raise InputError(f"the {self.method} tracking: {err}", "tracking") from None
+            raise InputError(f"{method}: {err}", "tracking") from None
         if not math.isfinite(result.altitude_ft):  # a length near the float's end overflows
-            raise InputError(f"the {self.method} tracking: these readings give no finite "
-                             "altitude (check the distance or baseline)", "tracking")
+            raise InputError(f"{method}: these readings give no finite altitude (check the "
+                             "distance or baseline)", "tracking")
         return result
 
 
