@@ -341,13 +341,39 @@ class FlierCheck:
                 "value": self.value, "limit": self.limit}
 
 
+class _StepsSlot:
+    """:attr:`Solution.steps`: the list of steps, written out when first read.
+
+    :func:`tr10tui.worksheet.solve` hands the solution an iterator of its steps
+    (:meth:`Solution.defer_steps`) instead of writing them: the numbers, verdict,
+    warnings and checks never read a step's words, and most solves (a keystroke's
+    summary, a sweep, ``--json``) show none.  Reading ``steps`` writes the rest of
+    them; :meth:`Solution.step` only as far as the step asked for (the steps are
+    written in order: a symbol is defined where it first appears).
+    """
+
+    def __get__(self, sol, owner=None):
+        if sol is None:  # the class's: no default (dataclasses read this as a required field)
+            raise AttributeError("steps")
+        state = sol.__dict__
+        if state["_writer"] is not None:
+            state["_steps"].extend(state["_writer"])
+            state["_writer"] = None
+        return state["_steps"]
+
+    def __set__(self, sol, steps) -> None:
+        sol.__dict__["_steps"] = steps
+        sol.__dict__["_writer"] = None
+
+
 @dataclass
 class Solution:
     """A filled-in worksheet: its problems, the eight steps, and the numbers."""
 
     worksheet: Worksheet
     problems: list[Problem]
-    steps: list[Step]
+    #: The steps in order (written out when first read: see :class:`_StepsSlot`).
+    steps: list[Step] = _StepsSlot()
     #: Warnings: each a :class:`SolutionWarning` (a sentence with a ``kind``); they never
     #: block the answer.
     warnings: list[str] = field(default_factory=list)
@@ -367,7 +393,27 @@ class Solution:
         return not self.problems
 
     def step(self, number: str) -> Step:
-        return next(s for s in self.steps if s.number == number)
+        """Step ``number`` ("1" … "8", "4.2"), written out with the steps before it only."""
+        state = self.__dict__
+        steps, writer = state["_steps"], state["_writer"]
+        found = next((s for s in steps if s.number == number), None)
+        if found is None and writer is not None:
+            for s in writer:
+                steps.append(s)
+                if s.number == number:
+                    return s
+            state["_writer"] = None
+        return found if found is not None else next(s for s in steps if s.number == number)
+
+    def defer_steps(self, writer) -> None:
+        """Let ``writer`` (an iterator of the steps, in order) write the steps when read."""
+        self.__dict__["_steps"] = []
+        self.__dict__["_writer"] = iter(writer)
+
+    def __getstate__(self) -> dict:
+        """Copies and pickles hold the steps themselves (an iterator is neither)."""
+        self.steps  # noqa: B018  (writes them out)
+        return dict(self.__dict__)
 
     def problem_for(self, field_path: str) -> Problem | None:
         return next((p for p in self.problems if p.field == field_path), None)

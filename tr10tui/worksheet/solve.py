@@ -33,7 +33,7 @@ from tr10tui.worksheet.solution import (
     VerdictKind,
 )
 from tr10tui.worksheet.stage_motor import stage_words
-from tr10tui.worksheet.steps import Work, blocked_step, blocking_problem, build, step_specs
+from tr10tui.worksheet.steps import blocking_problem, cda_far, spec_for, write_steps
 from tr10tui.worksheet.verdict import NEAR_APOGEE_S, delay_check
 
 __all__ = [
@@ -53,43 +53,46 @@ __all__ = [
 
 _FLIGHT = (InputGroup.WEIGHTS, InputGroup.MOTOR, InputGroup.DRAG, InputGroup.SITE,
            InputGroup.THRUST)
+_STEP2, _STEP8 = spec_for("2"), spec_for("8")
 
 
 def solve(ws: Worksheet, base_dir: str | Path | None = None) -> Solution:
     """Check ``ws`` and fill in its work area (see the module docstring).
 
-    ``base_dir`` is the folder motor files are relative to (the worksheet's).
+    ``base_dir`` is the folder motor files are relative to (the worksheet's).  The
+    numbers, verdict, warnings and flier's checks are worked out here; the steps'
+    words when first read (``sol.steps``, ``sol.step("2")``: :class:`Solution`).
     """
     inputs, problems = check(ws, base_dir)
-    work = Work(inputs, ws.report)
     sol = Solution(worksheet=ws, problems=problems, steps=[], sigma=inputs.sigma, inputs=inputs,
                    motor_data=inputs.motor_data)
     groups = {p.group for p in problems}
+    weights = flight = None
     if not groups & {InputGroup.WEIGHTS, InputGroup.MOTOR}:
-        work.ignition_weights = ignition_weights(
+        weights = ignition_weights(
             inputs.empty_weight_oz, [st.count * st.motor.weight_oz + st.airframe_oz
                                      for st in inputs.stages])
     stage_warnings = []
     if not groups & set(_FLIGHT):
-        work.flight = _fly(inputs, problems)
-        stage_warnings = booster_warnings(inputs, work.flight)
-    for spec in step_specs(len(inputs.stages)):
-        problem = blocking_problem(spec, problems)
-        if problem is not None:
-            sol.steps.append(blocked_step(spec, problem.message, inputs))
-            continue
-        step = build(spec, work)
-        sol.steps.append(step)
-        if spec.number == "8":
-            _delay_check(sol, step, work.flight, inputs)
-    lift_off = work.ignition_weights[0] if work.ignition_weights else None
+        flight = _fly(inputs, problems)
+        stage_warnings = booster_warnings(inputs, flight)
+    # Step 8 is worked out exactly when nothing blocks it (a flight that failed is a problem).
+    if blocking_problem(_STEP8, problems) is None:
+        _delay_check(sol, flight, inputs)
+    # The steps', in the order they would write them: step 2's far C_DA.
+    far = cda_far(inputs) if blocking_problem(_STEP2, problems) is None else None
+    lift_off = weights[0] if weights else None
     # A flier's check of numbers the checks refused would judge nonsense (an impulse of
     # 1e308 oz × 1e308 s): the checks wait until the inputs are right.
-    sol.checks = [] if sol.problems else flier_checks(inputs, work.flight, lift_off)
+    sol.checks = [] if sol.problems else flier_checks(inputs, flight, lift_off)
     # The steps' (typed C_DA), then the stages', then the flier's checks.
-    sol.warnings = work.warnings + stage_warnings + warnings_of(sol.checks)
-    if work.flight is not None and work.flight.ok:
-        sol.stages = _stage_results(inputs, work.flight)
+    sol.warnings = ([far] if far is not None else []) + stage_warnings + warnings_of(sol.checks)
+    if flight is not None and flight.ok:
+        sol.stages = _stage_results(inputs, flight)
+    # The words of the steps when they are read, from what the solve saw (copies of the
+    # lists a caller may change afterwards).
+    sol.defer_steps(write_steps(inputs, dict(ws.report), tuple(problems), weights, flight,
+                                sol.verdict))
     return sol
 
 
@@ -114,13 +117,11 @@ def _fly(inputs: CheckedInputs, problems: list[Problem]):
     return flight
 
 
-def _delay_check(sol: Solution, step8: Step, flight, inputs: CheckedInputs) -> None:
+def _delay_check(sol: Solution, flight, inputs: CheckedInputs) -> None:
     """Step 8's verdict, and the solution's numbers with it."""
     top = inputs.stages[-1].motor
     verdict = delay_check(top, flight.burnout_altitude_ft, flight.beta_c,
                           flight.burnout_velocity_fps, flight.coast_time_s, flight.apogee_ft)
-    step8.verdict = verdict
-    step8.lines.append(verdict.message)
     sol.verdict = verdict
     plugged = verdict.kind == VerdictKind.PLUGGED
     sol.results = Results(

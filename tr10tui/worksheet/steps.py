@@ -38,10 +38,12 @@ __all__ = [
     "blocked_step",
     "blocking_problem",
     "build",
+    "cda_far",
     "figure_text",
     "spec_for",
     "step_specs",
     "upper_stage_spec",
+    "write_steps",
 ]
 
 #: In :attr:`StepSpec.figures` and ``reads``: the first stage's motor charts ("5A", "5B"), or
@@ -155,8 +157,6 @@ class Work:
     report: dict
     ignition_weights: list | None = None  #: from tr10tui.physics.stack.ignition_weights
     flight: object | None = None  #: a scalar tr10tui.physics.stack.StackFlight
-    #: Sentences for the solution's warnings, in the order the steps write them.
-    warnings: list[str] = field(default_factory=list)
     #: The symbols defined so far: each is defined once, where the work area first uses it.
     defs: sub.Definitions = field(default_factory=sub.Definitions)
     _below: str | None = field(default=None, repr=False)
@@ -191,6 +191,40 @@ class Work:
         i = self.inputs
         return (f"K = {i.sigma:.3f} (density ratio at {fmt.given(i.site_altitude_ft)} ft and "
                 f"{fmt.given(i.site_temperature_f)} °F; 1 at sea level and 59 °F)")
+
+
+def write_steps(inputs: CheckedInputs, report: dict, problems, ignition_weights=None,
+                flight=None, verdict=None):
+    """The work area's steps in order, each written when the iterator reaches it.
+
+    Parameters
+    ----------
+    inputs : CheckedInputs
+    report : dict
+        The report's readings (``Worksheet.report``), shown beside the results.
+    problems : sequence of Problem
+        Every problem of the solution: they decide which steps are blocked.
+    ignition_weights, flight
+        As :class:`Work` holds them (None where the problems allow no flight).
+    verdict : Verdict, optional
+        Step 8's delay check (:func:`tr10tui.worksheet.verdict.delay_check`), its last line.
+
+    Yields
+    ------
+    Step
+        "1" … "4", "4.2" … and "5" … "8" (:func:`step_specs`), blocked or worked out.
+    """
+    work = Work(inputs, report, ignition_weights, flight)
+    for spec in step_specs(len(inputs.stages)):
+        problem = blocking_problem(spec, problems)
+        if problem is not None:
+            yield blocked_step(spec, problem.message, inputs)
+            continue
+        step = build(spec, work)
+        if spec.number == "8":
+            step.verdict = verdict
+            step.lines.append(verdict.message)
+        yield step
 
 
 def build(spec: StepSpec, work: Work) -> Step:
@@ -260,6 +294,23 @@ def _weights(spec: StepSpec, work: Work) -> Step:
 # --------------------------------------------------------------------------- step 2
 
 
+def cda_far(inputs: CheckedInputs) -> SolutionWarning | None:
+    """Step 2's warning: a typed C_DA more than 25 % from C_D·πd²/4 of the body (or None).
+
+    For checked drag inputs (no drag problem); None when no C_DA is typed or the body's
+    C_D or diameter is not given.
+    """
+    cd, d, cda = inputs.cd, inputs.diameter_in, inputs.typed_cda_in2
+    if cda is None or cd is None or d is None:
+        return None
+    computed = cd * math.pi * d * d / 4.0
+    if abs(cda - computed) <= 0.25 * computed:
+        return None
+    return SolutionWarning(
+        "cda-far", f"the typed C_DA {fmt.given(cda)} in² is far from the "
+        f"{fmt.quantity(computed, 'in²', 3)} this body and C_D give: clear C_DA to use the body's")
+
+
 def _drag(spec: StepSpec, work: Work) -> Step:
     i = work.inputs
     s2 = _new(spec, work, spec.formula)
@@ -272,12 +323,9 @@ def _drag(spec: StepSpec, work: Work) -> Step:
             s2.notes.append(
                 f"C_D × πd²/4 = {fmt.given(cd)} × π × ({fmt.given(d)} in.)²/4 = "
                 f"{fmt.quantity(computed, 'in²', 3)}; the typed C_DA is used")
-            if abs(cda - computed) > 0.25 * computed:
-                far = (f"the typed C_DA {fmt.given(cda)} in² is far from the "
-                       f"{fmt.quantity(computed, 'in²', 3)} this body and C_D give: clear C_DA "
-                       "to use the body's")
-                s2.notes.append(far)
-                work.warnings.append(SolutionWarning("cda-far", far))
+            far = cda_far(i)
+            if far is not None:
+                s2.notes.append(str(far))
     else:
         s2.lines.append(f"C_DA = {fmt.given(cd)} × π × ({fmt.given(d)} in.)²/4")
         s2.lines.append(f"     = {fmt.quantity(cda, 'in²', 3)}")
