@@ -28,6 +28,7 @@ not a booster (TR-10's assumption 9), in the words it always had.
 from __future__ import annotations
 
 import math
+from functools import partial
 
 from tr10tui.catalog.tubes import CLUSTER_PACKING, cluster_width
 from tr10tui.physics.scalar import rod_exit_speed
@@ -95,41 +96,55 @@ def warnings_of(checks) -> list[SolutionWarning]:
 
 def _fit(inputs: CheckedInputs, st, k: int) -> FlierCheck:
     m, count, n = st.motor, st.count, len(inputs.stages)
-    head = _stage(k, n)
-    what = f"the {m.code}" if count == 1 else f"{count} {m.code} motors side by side"
     tube = inputs.tube
     if tube is None or tube.inside_diameter_in is None:
-        name = "the body tube" if tube is None else f"the {tube.name}"
-        return FlierCheck("fit", None, f"{head}the fit of {what} in {name} was not checked: "
-                          "its inside diameter is not known")
+        return FlierCheck("fit", None, partial(_fit_words, k, n, m, count, tube, None, None))
     if m.diameter_mm is None or count not in CLUSTER_PACKING:
-        return FlierCheck("fit", None, f"{head}the fit of {what} in the {tube.name} was not "
-                          "checked: the motor's diameter is not known")
+        return FlierCheck("fit", None, partial(_fit_words, k, n, m, count, tube, None, None))
     need_in = cluster_width(count, m.diameter_mm) * IN_PER_MM
+    inside = tube.inside_diameter_in
+    fits = need_in <= inside + 1e-9
+    return FlierCheck("fit", fits, partial(_fit_words, k, n, m, count, tube, need_in, fits),
+                      need_in, inside)
+
+
+def _fit_words(k, n, m, count, tube, need_in, fits) -> str:
+    head = _stage(k, n)
+    what = f"the {m.code}" if count == 1 else f"{count} {m.code} motors side by side"
+    if tube is None or tube.inside_diameter_in is None:
+        name = "the body tube" if tube is None else f"the {tube.name}"
+        return f"{head}the fit of {what} in {name} was not checked: its inside diameter is not known"
+    if need_in is None:
+        return (f"{head}the fit of {what} in the {tube.name} was not checked: the motor's "
+                "diameter is not known")
     inside = tube.inside_diameter_in
     size = f"{fmt.given(m.diameter_mm)} mm"
     across = size if count == 1 else \
         f"{size} each, {need_in:.3f} in across packed as tightly as circles pack"
-    fits, fails = ("fits", "does not fit") if count == 1 else ("fit", "do not fit")
-    if need_in <= inside + 1e-9:
-        return FlierCheck("fit", True, f"{head}{what} ({across}) {fits} the {tube.name} "
-                          f"({fmt.given(inside)} in inside)", need_in, inside)
-    return FlierCheck("fit", False, f"{head}{what} ({across}) {fails} the {tube.name}, "
-                      f"{fmt.given(inside)} in inside: choose a wider tube or fewer, smaller "
-                      "motors", need_in, inside)
+    fit, fail = ("fits", "does not fit") if count == 1 else ("fit", "do not fit")
+    if fits:
+        return f"{head}{what} ({across}) {fit} the {tube.name} ({fmt.given(inside)} in inside)"
+    return (f"{head}{what} ({across}) {fail} the {tube.name}, {fmt.given(inside)} in inside: "
+            "choose a wider tube or fewer, smaller motors")
 
 
 def _thrust_to_weight(inputs, flight, lift_off_oz) -> FlierCheck:
     first = flight.stages[0]
     thrust = float(first.thrust_oz)  # N·T
     ratio = thrust / lift_off_oz
+    passed = ratio >= MIN_THRUST_TO_WEIGHT
+    return FlierCheck("thrust-to-weight", passed,
+                      partial(_thrust_to_weight_words, ratio, thrust, lift_off_oz, passed),
+                      ratio, MIN_THRUST_TO_WEIGHT)
+
+
+def _thrust_to_weight_words(ratio, thrust, lift_off_oz, passed) -> str:
     words = (f"lift-off thrust-to-weight {ratio:.1f}:1 ({fmt.quantity(thrust, 'oz')} of average "
              f"thrust for {fmt.quantity(lift_off_oz, 'oz')})")
-    if ratio >= MIN_THRUST_TO_WEIGHT:
-        return FlierCheck("thrust-to-weight", True, words, ratio, MIN_THRUST_TO_WEIGHT)
-    return FlierCheck("thrust-to-weight", False, f"{words} is below {MIN_THRUST_TO_WEIGHT:g}:1: "
-                      "the rocket leaves the pad slowly; choose a stronger motor or a lighter "
-                      "rocket", ratio, MIN_THRUST_TO_WEIGHT)
+    if passed:
+        return words
+    return (f"{words} is below {MIN_THRUST_TO_WEIGHT:g}:1: the rocket leaves the pad slowly; "
+            "choose a stronger motor or a lighter rocket")
 
 
 def _rod_speed(inputs, flight) -> FlierCheck:
@@ -142,54 +157,75 @@ def _rod_speed(inputs, flight) -> FlierCheck:
     if rod > float(first.gain_ft) and not one:
         speed = math.nan  # left while the second stage burns: not this closed form's case
     if not math.isfinite(speed):
-        return FlierCheck("rod-speed", None, f"the speed leaving the {fmt.given(rod)} ft launch "
-                          "rod was not checked: the rod is longer than the first stage's climb")
+        return FlierCheck("rod-speed", None, partial(_rod_words, rod, None, None))
+    passed = speed >= MIN_ROD_SPEED_FPS
+    return FlierCheck("rod-speed", passed, partial(_rod_words, rod, speed, passed), speed,
+                      MIN_ROD_SPEED_FPS)
+
+
+def _rod_words(rod, speed, passed) -> str:
+    if speed is None:
+        return (f"the speed leaving the {fmt.given(rod)} ft launch rod was not checked: the rod "
+                "is longer than the first stage's climb")
     words = f"the rocket leaves the {fmt.given(rod)} ft launch rod at {speed:.0f} ft/s"
-    if speed >= MIN_ROD_SPEED_FPS:
-        return FlierCheck("rod-speed", True, words, speed, MIN_ROD_SPEED_FPS)
-    return FlierCheck("rod-speed", False, f"{words}, below the {MIN_ROD_SPEED_FPS:g} ft/s its "
-                      "fins need to steer: use a longer rod, a stronger motor or a lighter "
-                      "rocket", speed, MIN_ROD_SPEED_FPS)
+    if passed:
+        return words
+    return (f"{words}, below the {MIN_ROD_SPEED_FPS:g} ft/s its fins need to steer: use a "
+            "longer rod, a stronger motor or a lighter rocket")
 
 
 def _v2_drag(flight) -> FlierCheck:
     speeds = [float(s.burnout_velocity_fps) for s in flight.stages]
     fastest = max(speeds)
     k = speeds.index(fastest) + 1
-    where = "" if len(speeds) == 1 else f" (stage {k})"
+    passed = fastest <= MAX_V2_DRAG_FPS
+    return FlierCheck("v2-drag", passed, partial(_v2_words, fastest, k, len(speeds), passed),
+                      fastest, MAX_V2_DRAG_FPS)
+
+
+def _v2_words(fastest, k, n, passed) -> str:
+    where = "" if n == 1 else f" (stage {k})"
     words = f"burnout speed {fastest:.0f} ft/s{where}"
-    if fastest <= MAX_V2_DRAG_FPS:
-        return FlierCheck("v2-drag", True, words, fastest, MAX_V2_DRAG_FPS)
-    return FlierCheck("v2-drag", False, f"{words} is above the {MAX_V2_DRAG_FPS:g} ft/s up to "
-                      "which the report's V² drag holds ('quite reasonable up to 700 ft/sec'): "
-                      "the answer is less sure", fastest, MAX_V2_DRAG_FPS)
+    if passed:
+        return words
+    return (f"{words} is above the {MAX_V2_DRAG_FPS:g} ft/s up to which the report's V² drag "
+            "holds ('quite reasonable up to 700 ft/sec'): the answer is less sure")
 
 
 def _nar(stages, lift_off_oz) -> list[FlierCheck]:
     grams = lift_off_oz * G_PER_OZ
     propellant = sum(st.count * st.motor.propellant_oz for st in stages) * G_PER_OZ
     impulse = sum(st.count * st.motor.thrust_oz * st.motor.burn_s for st in stages) * N_PER_OZF
+    return [FlierCheck(kind, value <= limit, partial(_nar_words, kind, value, limit, lift_off_oz),
+                       value, limit)
+            for kind, value, limit in (("nar-lift-off-weight", grams, NAR_MAX_LIFT_OFF_G),
+                                       ("nar-propellant", propellant, NAR_MAX_PROPELLANT_G),
+                                       ("nar-impulse", impulse, NAR_MAX_IMPULSE_NS))]
+
+
+def _nar_words(kind, value, limit, lift_off_oz) -> str:
+    if kind == "nar-lift-off-weight":
+        words = f"lift-off weight {value:.0f} g ({fmt.quantity(lift_off_oz, 'oz')})"
+    elif kind == "nar-propellant":
+        words = f"propellant {value:.1f} g"
+    else:
+        words = f"total impulse {value:.1f} N·s"
+    unit = "N·s" if kind == "nar-impulse" else "g"
     code = "the NAR Model Rocket Safety Code's"
-    out = []
-    for kind, value, limit, words in (
-            ("nar-lift-off-weight", grams, NAR_MAX_LIFT_OFF_G,
-             f"lift-off weight {grams:.0f} g ({fmt.quantity(lift_off_oz, 'oz')})"),
-            ("nar-propellant", propellant, NAR_MAX_PROPELLANT_G, f"propellant {propellant:.1f} g"),
-            ("nar-impulse", impulse, NAR_MAX_IMPULSE_NS, f"total impulse {impulse:.1f} N·s")):
-        unit = "N·s" if kind == "nar-impulse" else "g"
-        if value <= limit:
-            out.append(FlierCheck(kind, True, f"{words}, within {code} {limit:g} {unit}",
-                                  value, limit))
-        else:
-            out.append(FlierCheck(kind, False, f"{words} is beyond {code} {limit:g} {unit}: "
-                                  "this is not a model rocket", value, limit))
-    return out
+    if value <= limit:
+        return f"{words}, within {code} {limit:g} {unit}"
+    return f"{words} is beyond {code} {limit:g} {unit}: this is not a model rocket"
 
 
 def _delay(m, k: int, n: int) -> FlierCheck | None:
     """A delay flown that the motor's data do not list (None when none is flown)."""
     if m.plugged or m.delay_open or not math.isfinite(m.delay_s) or not m.delays:
         return None
+    listed = m.delay_s in m.delays
+    return FlierCheck("delay", listed, partial(_delay_words, m, k, n, listed), m.delay_s)
+
+
+def _delay_words(m, k: int, n: int, listed: bool) -> str:
     if m.data_set == "current":
         where = f"today's {m.maker} {m.code} ({m.source_file})"
     elif m.data_set == "file":
@@ -197,12 +233,10 @@ def _delay(m, k: int, n: int) -> FlierCheck | None:
     else:
         where = f"the report's {m.code}"
     delay = fmt.given(m.delay_s)
-    if m.delay_s in m.delays:
-        return FlierCheck("delay", True, f"{_stage(k, n)}{where} is made with a {delay} s delay",
-                          m.delay_s)
-    return FlierCheck("delay", False, f"{_stage(k, n)}{where} is made with "
-                      f"{delay_words(list(m.delays))}, not {delay} s: the {delay} s delay is "
-                      "flown as given (drilled, or set on an adjustable delay?)", m.delay_s)
+    if listed:
+        return f"{_stage(k, n)}{where} is made with a {delay} s delay"
+    return (f"{_stage(k, n)}{where} is made with {delay_words(list(m.delays))}, not {delay} s: "
+            f"the {delay} s delay is flown as given (drilled, or set on an adjustable delay?)")
 
 
 def booster_warnings(inputs: CheckedInputs, flight) -> list[SolutionWarning]:

@@ -23,6 +23,7 @@ from enum import StrEnum
 
 from tr10tui.units import N_PER_OZF
 from tr10tui.worksheet import format as fmt
+from tr10tui.worksheet.deferred import DeferredWords
 from tr10tui.worksheet.limits import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 from tr10tui.worksheet.model import Worksheet
 from tr10tui.worksheet.verdict import Verdict, VerdictKind
@@ -332,7 +333,8 @@ class FlierCheck:
 
     kind: str  #: "fit", "thrust-to-weight", "rod-speed", "v2-drag", "nar-...", "delay"
     passed: bool | None
-    message: str
+    #: The check in words (written when first read: :class:`DeferredWords`).
+    message: str = DeferredWords()
     value: float | None = None  #: the checked number, in the unit the message gives
     limit: float | None = None
 

@@ -14,12 +14,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 from enum import StrEnum
+from functools import lru_cache, partial
 from typing import TYPE_CHECKING
 
 from tr10tui.catalog import get_motor
 from tr10tui.catalog.designations import best_delay, with_delay
 from tr10tui.errors import Tr10Error
 from tr10tui.physics.scalar import coast_state
+from tr10tui.worksheet.deferred import DeferredWords
 
 if TYPE_CHECKING:
     from tr10tui.worksheet.solution import MotorData
@@ -63,7 +65,8 @@ class Verdict:
 
     kind: VerdictKind
     headline: str
-    message: str
+    #: The verdict in words (written when first read: :class:`DeferredWords`).
+    message: str = DeferredWords()
     delay_s: float
     coast_time_s: float
     recommended_delay_s: float | None
@@ -94,36 +97,58 @@ def delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
         return _open_delay(top, s_b, beta_c, v_b, t_c, apogee)
     if math.isnan(top.delay_s):
         return _no_ejection(top, t_c, apogee)
+    return _timed(top, s_b, beta_c, v_b, t_c, apogee)
+
+
+def _timed(top: MotorData, s_b, beta_c, v_b, t_c, apogee, opened=None) -> Verdict:
+    """The check of a motor with a delay; ``opened`` (the delays it is made with) when the
+    worksheet chose none and ``top`` is the one to fly."""
     delay = top.delay_s
     gain, v_eject = coast_state(beta_c, v_b, delay)  # (B3), (B4); the fall after apogee
     eject_alt, v_eject = s_b + float(gain), float(v_eject)
     best = best_delay(top.delays, t_c)
-    best_name = None if best is None else with_delay(top.designation, best)
+    best_name = None if best is None else _with_delay(top.designation, best)
     gone = _discontinued_delays(top)
-    best_text = best_name  # the name in the verdict's words, marked when it is no longer made
-    if best_name and (top.discontinued or best in gone):
-        best_text += " (no longer made)"
+    # The name in the verdict's words is marked when it is no longer made.
+    marked = bool(best_name and (top.discontinued or best in gone))
     if delay == 0:
         kind = VerdictKind.AT_BURNOUT
+    elif eject_alt <= 0:
+        kind = VerdictKind.LANDS
+    elif delay < t_c - NEAR_APOGEE_S:
+        kind = VerdictKind.BEFORE
+    elif delay > t_c + NEAR_APOGEE_S:
+        kind = VerdictKind.AFTER
+    else:
+        kind = VerdictKind.NEAR
+    words = partial(_words, kind, top, s_b, v_b, t_c, apogee, eject_alt, v_eject, best,
+                    best_name, marked, gone, opened)
+    return Verdict(kind, kind.headline, words, delay, t_c, None if best is None else float(best),
+                   best_name, eject_alt, v_eject, recommended_discontinued=marked)
+
+
+def _words(kind, top: MotorData, s_b, v_b, t_c, apogee, eject_alt, v_eject, best, best_name,
+           marked, gone, opened) -> str:
+    """The message of :func:`_timed`'s verdict."""
+    delay = top.delay_s
+    best_text = f"{best_name} (no longer made)" if marked else best_name
+    if kind == VerdictKind.AT_BURNOUT:
         msg = (f"The {top.designation} has no delay (a booster motor): the parachute would "
                f"deploy at burnout, {s_b:.0f} ft up at {v_b:.0f} ft/s, {t_c:.1f} s before apogee.")
         if best_name and best != delay:
             msg += f" Use the {best_text} instead."
-    elif eject_alt <= 0:
-        kind = VerdictKind.LANDS
+    elif kind == VerdictKind.LANDS:
         msg = (f"A {delay:.0f} s delay is {delay - t_c:.1f} s past apogee: the rocket would reach "
                "the ground before ejection.")
         if best_name and best != delay:
             msg += f" Use the {best_text}."
-    elif delay < t_c - NEAR_APOGEE_S:
-        kind = VerdictKind.BEFORE
+    elif kind == VerdictKind.BEFORE:
         msg = (f"With the {top.designation} the ejection comes {t_c - delay:.1f} s before apogee, "
                f"at {eject_alt:.0f} ft while still climbing at {v_eject:.0f} ft/s: the rocket "
                "will not reach its maximum altitude.")
         if best is not None and best > delay:
             msg += f" The {best_text} should be used rather than the {top.designation}."
-    elif delay > t_c + NEAR_APOGEE_S:
-        kind = VerdictKind.AFTER
+    elif kind == VerdictKind.AFTER:
         msg = (f"With the {top.designation} the ejection comes {delay - t_c:.1f} s after apogee, "
                f"{apogee - eject_alt:.0f} ft below it at {eject_alt:.0f} ft, falling at "
                f"{-v_eject:.0f} ft/s.")
@@ -133,14 +158,17 @@ def delay_check(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
             msg += (" A short descent before ejection limits drift, as the report notes for the "
                     "Cherokee-D.")
     else:
-        kind = VerdictKind.NEAR
         when = "before" if delay < t_c else "after"
         msg = (f"The {top.designation} ejects {abs(delay - t_c):.1f} s {when} apogee, at "
                f"{eject_alt:.0f} ft: a good choice of delay.")
     if top.discontinued or delay in gone:
         msg += f" The {top.designation} is no longer made."
-    return Verdict(kind, kind.headline, msg, delay, t_c, None if best is None else float(best),
-                   best_name, eject_alt, v_eject, recommended_discontinued=best_text != best_name)
+    if opened is not None:
+        code, delays = opened
+        made = ", ".join(str(d) for d in delays)
+        msg = (f"No delay was chosen: the {code} is made with {made} s delays; "
+               f"fly the {top.designation}, the closest to the {t_c:.1f} s coast. " + msg)
+    return msg
 
 
 def _open_delay(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
@@ -150,12 +178,8 @@ def _open_delay(top: MotorData, s_b, beta_c, v_b, t_c, apogee) -> Verdict:
     if best is None:  # only a booster delay (0) is made
         best = min(top.delays)
     chosen = replace(top, delay_s=float(best), delay_open=False,
-                     designation=with_delay(top.designation, best))
-    verdict = delay_check(chosen, s_b, beta_c, v_b, t_c, apogee)
-    made = ", ".join(str(d) for d in top.delays)
-    verdict.message = (f"No delay was chosen: the {top.code} is made with {made} s delays; "
-                       f"fly the {chosen.designation}, the closest to the {t_c:.1f} s coast. "
-                       + verdict.message)
+                     designation=_with_delay(top.designation, best))
+    verdict = _timed(chosen, s_b, beta_c, v_b, t_c, apogee, opened=(top.code, top.delays))
     verdict.delay_chosen = False
     return verdict
 
@@ -168,6 +192,10 @@ def _no_ejection(top: MotorData, t_c, apogee) -> Verdict:
            "deploy it then by other means (a timer or an altimeter).")
     kind = VerdictKind.PLUGGED
     return Verdict(kind, kind.headline, msg, t_c, t_c, None, None, apogee, 0.0)
+
+
+#: A designation with a delay depends on the two alone: kept (typed, so 5 and 5.0 stay apart).
+_with_delay = lru_cache(maxsize=512, typed=True)(with_delay)
 
 
 def _discontinued_delays(top: MotorData) -> tuple:
