@@ -61,10 +61,7 @@ def resolve_motor(ck, stage: Stage, k: int, n: int, base_dir,
         ck.add(f"{where}.motor", f"{prefix}choose a motor (for example A8-3)", _G.MOTOR)
         return None
     else:
-        if data_set == "report":
-            base = report_motor(ck, stage, where, prefix)
-        else:
-            base = current_motor(ck, stage, where, prefix, k, n)
+        base = _designated(ck, stage, where, prefix, k, n, data_set)
         if base is None:
             return None
     weight = ck.number(stage.motor_weight_oz, f"{where}.motor_weight_oz",
@@ -89,6 +86,38 @@ def resolve_motor(ck, stage: Stage, k: int, n: int, base_dir,
                f"the loaded motor weight {fmt.given(base.weight_oz)} oz", _G.WEIGHTS)
         return None
     return base
+
+
+#: The motors read from designations, with the problems reading them recorded: a
+#: designation's figures depend only on the catalogue (which does not change while the
+#: program runs) and the stage's ``motor``, ``manufacturer`` and ``delay_s``.  Emptied
+#: when full, so that it holds at most _DESIGNATED_MAX entries.
+_DESIGNATED: dict = {}
+_DESIGNATED_MAX = 512
+
+
+def _designated(ck, stage: Stage, where: str, prefix: str, k: int, n: int,
+                data_set: str) -> MotorData | None:
+    """The stage's motor from its designation in ``data_set`` (kept: :data:`_DESIGNATED`)."""
+    key = (data_set, type(stage.motor), stage.motor, type(stage.manufacturer),
+           stage.manufacturer, type(stage.delay_s), stage.delay_s, k, n)
+    try:
+        found = _DESIGNATED.get(key)
+    except TypeError:  # a value that cannot be a key (a list where a number belongs)
+        key = found = None
+    if found is None:
+        fresh = type(ck)()
+        if data_set == "report":
+            base = report_motor(fresh, stage, where, prefix)
+        else:
+            base = current_motor(fresh, stage, where, prefix, k, n)
+        found = (base, tuple(fresh.problems))
+        if key is not None:
+            if len(_DESIGNATED) >= _DESIGNATED_MAX:
+                _DESIGNATED.clear()
+            _DESIGNATED[key] = found
+    ck.problems.extend(found[1])
+    return found[0]
 
 
 def _motor_from_file(ck, stage: Stage, k: int, n: int, base_dir) -> MotorData | None:
