@@ -174,6 +174,8 @@ def _as_number(value) -> float | None:
 
 
 def _problem(p: Plausible, value, field_path: str, prefix: str = "") -> tuple[str, str] | None:
+    if value is None or ((type(value) is float or type(value) is int) and p.low <= value <= p.high):
+        return None  # blank, or a number in range: the common cases, the quick way (each solve)
     number = _as_number(value)
     if number is None or p.in_checks:
         return None

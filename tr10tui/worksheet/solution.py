@@ -24,6 +24,7 @@ from enum import StrEnum
 from tr10tui.units import N_PER_OZF
 from tr10tui.worksheet import format as fmt
 from tr10tui.worksheet.deferred import DeferredWords
+from tr10tui.worksheet.fast_init import direct_init
 from tr10tui.worksheet.limits import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 from tr10tui.worksheet.model import Worksheet
 from tr10tui.worksheet.verdict import Verdict, VerdictKind
@@ -62,6 +63,7 @@ class InputGroup(StrEnum):
     LAUNCH = "launch"  #: the launch rod (the flier's checks only: no step depends on it)
 
 
+@direct_init
 @dataclass(frozen=True)
 class Problem:
     """A bad input: the field's TOML path, a sentence for a person, what it blocks."""
@@ -140,6 +142,7 @@ DATA_SET_WORDS = {
 }
 
 
+@direct_init
 @dataclass(frozen=True)
 class MotorData:
     """A stage's motor after its data set (or a .eng file) and the overrides."""
@@ -194,6 +197,7 @@ class MotorData:
         return f"Data: motor file {self.source_file}"
 
 
+@direct_init
 @dataclass(frozen=True)
 class CheckedStage:
     """One stage's checked inputs (None where the input is missing or bad)."""
@@ -203,6 +207,7 @@ class CheckedStage:
     airframe_oz: float  #: a lower stage's booster airframe [oz]; 0 when none
 
 
+@direct_init
 @dataclass(frozen=True)
 class CheckedInputs:
     """The worksheet's inputs as checked numbers (None: missing or bad, with a problem)."""
@@ -229,6 +234,7 @@ class CheckedInputs:
                 and self.site_temperature_f == STANDARD_TEMPERATURE_F)
 
 
+@direct_init
 @dataclass(frozen=True)
 class StageResult:
     """What (C1)/(C2) (or A1/A2 for the first stage) gave for one stage."""
@@ -260,6 +266,7 @@ class StageResult:
         return out
 
 
+@direct_init
 @dataclass(frozen=True)
 class Results(Mapping):
     """The flight's numbers (steps 4–8).  Also a read-only mapping by field name,
@@ -323,6 +330,7 @@ class SolutionWarning(str):
         return {"kind": self.kind, "message": str(self)}
 
 
+@direct_init
 @dataclass(frozen=True)
 class FlierCheck:
     """One of the flier's checks (:mod:`tr10tui.worksheet.flier_checks`).
