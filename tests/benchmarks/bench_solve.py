@@ -6,16 +6,23 @@ tests/benchmarks).  Prints times and ratios; asserts nothing.
 For each worksheet, interleaved rounds of ``--solves`` calls each time:
 
 * ``solve``: :func:`tr10tui.worksheet.solve` on the loaded worksheet (checks,
-  the flight through ``physics.stack.fly_stack``, every step's words, the verdict);
+  the flight through ``physics.stack.fly_stack``, the verdict, the warnings and
+  the flier's checks; the steps' words are written when first read);
+* ``solve+steps``: the same, then every step's words read (``sol.steps``): what
+  the work area pays when it shows every step (not part of the goal);
 * ``fly_stack``: the stage chainer alone on the checked numbers (its scalar path);
 * ``bare``: the same closed forms (A1, A2, C1, C2, B1, B2) written inline in
   :mod:`math`, with no checks, no masks and no words: the floor the solver's
-  physics could reach, run in the same process so that machine load hits all three.
+  physics could reach, run in the same process so that machine load hits all of them.
 
-The workbook re-solves on every keystroke; the goal is ``solve`` ≤ 100 µs for a
-one-stage worksheet on these machines (``/work/shared/performance.md §2``
-measured ~190 µs before the scalar path).  ``--no-numpy-check`` skips the
-check that solving a catalogue worksheet imports no numpy.
+Each figure is the median over the rounds, with the best round beside it: on a
+shared machine a round the scheduler interrupts is slow, and short rounds
+(``--solves``, 50 by default) are interrupted less often.  The workbook
+re-solves on every keystroke; the goal is ``solve`` ≤ 100 µs for the sample
+problem (a one-stage worksheet) on these machines (``/work/shared/performance.md
+§2`` measured ~190 µs before the scalar path, the README ~270 µs under load before
+the words were deferred).  ``--no-numpy-check`` skips the check that solving a
+catalogue worksheet imports no numpy.
 """
 
 import argparse
@@ -34,11 +41,13 @@ from tr10tui.worksheet import load, solve  # noqa: E402
 
 G = 32.174
 C = (144.0 / 16.0) / (0.5 * 0.002378)
-WORKSHEETS = {
-    "sample-problem": (ROOT / "worksheets" / "sample-problem.toml", None),
-    "two-stage": (ROOT / "worksheets" / "two-stage.toml", None),
+WORKSHEETS = {  # name: (file, folder of its motor files, changes to the loaded worksheet)
+    "sample-problem": (ROOT / "worksheets" / "sample-problem.toml", None, {}),
+    "sample-problem, today's motors": (ROOT / "worksheets" / "sample-problem.toml", None,
+                                       {"motor_data": "current"}),
+    "two-stage": (ROOT / "worksheets" / "two-stage.toml", None, {}),
     "c6-5 (motor file)": (ROOT / "tests" / "data" / "motor_files" / "c6-5.toml",
-                          ROOT / "tests" / "data" / "motor_files"),
+                          ROOT / "tests" / "data" / "motor_files", {}),
 }
 
 
@@ -71,8 +80,10 @@ def per_call(fn, solves):
     return (time.perf_counter() - t0) / solves
 
 
-def bench(name, path, base, rounds, solves):
+def bench(name, path, base, changes, rounds, solves):
     ws = load(path)
+    if changes:
+        ws = ws.copy(**changes)
     sol = solve(ws, base_dir=base)
     assert sol.ok, sol.problems
     i = sol.inputs
@@ -82,6 +93,7 @@ def bench(name, path, base, rounds, solves):
     agree = abs(apogee / sol.results.apogee_ft - 1.0)
     calls = {
         "solve": lambda: solve(ws, base_dir=base),
+        "solve+steps": lambda: solve(ws, base_dir=base).steps,
         "fly_stack": lambda: fly_stack(i.empty_weight_oz, stages, i.cda_in2, i.sigma),
         "bare": lambda: bare(i.empty_weight_oz, stages, i.cda_in2, i.sigma),
     }
@@ -92,9 +104,10 @@ def bench(name, path, base, rounds, solves):
         for key, fn in calls.items():
             times[key].append(per_call(fn, solves))
     med = {k: statistics.median(v) for k, v in times.items()}
+    best = {k: min(v) for k, v in times.items()}
     print(f"{name}: apogee {sol.results.apogee_ft:.1f} ft (bare form agrees to {agree:.0e})")
     for key in calls:
-        print(f"  {key:10s} median {med[key] * 1e6:8.1f} µs")
+        print(f"  {key:12s} median {med[key] * 1e6:8.1f} µs   best {best[key] * 1e6:8.1f} µs")
     print(f"  ratio solve/bare      {med['solve'] / med['bare']:8.1f}")
     print(f"  ratio fly_stack/bare  {med['fly_stack'] / med['bare']:8.1f}")
     print(f"  ratio solve/fly_stack {med['solve'] / med['fly_stack']:8.1f}   "
@@ -110,13 +123,13 @@ def numpy_free() -> bool:
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--rounds", type=int, default=7)
-    p.add_argument("--solves", type=int, default=200)
+    p.add_argument("--rounds", type=int, default=41)
+    p.add_argument("--solves", type=int, default=50)
     p.add_argument("--no-numpy-check", action="store_true")
     opts = p.parse_args(argv)
     print(f"median of {opts.rounds} interleaved rounds of {opts.solves} calls")
-    for name, (path, base) in WORKSHEETS.items():
-        bench(name, path, base, opts.rounds, opts.solves)
+    for name, (path, base, changes) in WORKSHEETS.items():
+        bench(name, path, base, changes, opts.rounds, opts.solves)
     if not opts.no_numpy_check:
         print("solving a catalogue worksheet imports numpy:", "no" if numpy_free() else "YES")
 

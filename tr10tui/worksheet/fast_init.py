@@ -53,5 +53,6 @@ def direct_init(cls):
     init = namespace["__init__"]
     init.__qualname__ = f"{cls.__qualname__}.__init__"
     init.__doc__ = cls.__init__.__doc__
+    init.__annotations__ = dict(cls.__init__.__annotations__)  # inspect.signature shows them
     cls.__init__ = init
     return cls
