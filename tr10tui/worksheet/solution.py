@@ -23,6 +23,8 @@ from enum import StrEnum
 
 from tr10tui.units import N_PER_OZF
 from tr10tui.worksheet import format as fmt
+from tr10tui.worksheet.deferred import DeferredWords
+from tr10tui.worksheet.fast_init import direct_init
 from tr10tui.worksheet.limits import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 from tr10tui.worksheet.model import Worksheet
 from tr10tui.worksheet.verdict import Verdict, VerdictKind
@@ -61,6 +63,7 @@ class InputGroup(StrEnum):
     LAUNCH = "launch"  #: the launch rod (the flier's checks only: no step depends on it)
 
 
+@direct_init
 @dataclass(frozen=True)
 class Problem:
     """A bad input: the field's TOML path, a sentence for a person, what it blocks."""
@@ -139,6 +142,7 @@ DATA_SET_WORDS = {
 }
 
 
+@direct_init
 @dataclass(frozen=True)
 class MotorData:
     """A stage's motor after its data set (or a .eng file) and the overrides."""
@@ -193,6 +197,7 @@ class MotorData:
         return f"Data: motor file {self.source_file}"
 
 
+@direct_init
 @dataclass(frozen=True)
 class CheckedStage:
     """One stage's checked inputs (None where the input is missing or bad)."""
@@ -202,6 +207,7 @@ class CheckedStage:
     airframe_oz: float  #: a lower stage's booster airframe [oz]; 0 when none
 
 
+@direct_init
 @dataclass(frozen=True)
 class CheckedInputs:
     """The worksheet's inputs as checked numbers (None: missing or bad, with a problem)."""
@@ -228,6 +234,7 @@ class CheckedInputs:
                 and self.site_temperature_f == STANDARD_TEMPERATURE_F)
 
 
+@direct_init
 @dataclass(frozen=True)
 class StageResult:
     """What (C1)/(C2) (or A1/A2 for the first stage) gave for one stage."""
@@ -259,6 +266,7 @@ class StageResult:
         return out
 
 
+@direct_init
 @dataclass(frozen=True)
 class Results(Mapping):
     """The flight's numbers (steps 4–8).  Also a read-only mapping by field name,
@@ -322,6 +330,7 @@ class SolutionWarning(str):
         return {"kind": self.kind, "message": str(self)}
 
 
+@direct_init
 @dataclass(frozen=True)
 class FlierCheck:
     """One of the flier's checks (:mod:`tr10tui.worksheet.flier_checks`).
@@ -332,7 +341,8 @@ class FlierCheck:
 
     kind: str  #: "fit", "thrust-to-weight", "rod-speed", "v2-drag", "nar-...", "delay"
     passed: bool | None
-    message: str
+    #: The check in words (written when first read: :class:`DeferredWords`).
+    message: str = DeferredWords()
     value: float | None = None  #: the checked number, in the unit the message gives
     limit: float | None = None
 
@@ -341,13 +351,39 @@ class FlierCheck:
                 "value": self.value, "limit": self.limit}
 
 
+class _StepsSlot:
+    """:attr:`Solution.steps`: the list of steps, written out when first read.
+
+    :func:`tr10tui.worksheet.solve` hands the solution an iterator of its steps
+    (:meth:`Solution.defer_steps`) instead of writing them: the numbers, verdict,
+    warnings and checks never read a step's words, and most solves (a keystroke's
+    summary, a sweep, ``--json``) show none.  Reading ``steps`` writes the rest of
+    them; :meth:`Solution.step` only as far as the step asked for (the steps are
+    written in order: a symbol is defined where it first appears).
+    """
+
+    def __get__(self, sol, owner=None):
+        if sol is None:  # the class's: no default (dataclasses read this as a required field)
+            raise AttributeError("steps")
+        state = sol.__dict__
+        if state["_writer"] is not None:
+            state["_steps"].extend(state["_writer"])
+            state["_writer"] = None
+        return state["_steps"]
+
+    def __set__(self, sol, steps) -> None:
+        sol.__dict__["_steps"] = steps
+        sol.__dict__["_writer"] = None
+
+
 @dataclass
 class Solution:
     """A filled-in worksheet: its problems, the eight steps, and the numbers."""
 
     worksheet: Worksheet
     problems: list[Problem]
-    steps: list[Step]
+    #: The steps in order (written out when first read: see :class:`_StepsSlot`).
+    steps: list[Step] = _StepsSlot()
     #: Warnings: each a :class:`SolutionWarning` (a sentence with a ``kind``); they never
     #: block the answer.
     warnings: list[str] = field(default_factory=list)
@@ -367,7 +403,27 @@ class Solution:
         return not self.problems
 
     def step(self, number: str) -> Step:
-        return next(s for s in self.steps if s.number == number)
+        """Step ``number`` ("1" … "8", "4.2"), written out with the steps before it only."""
+        state = self.__dict__
+        steps, writer = state["_steps"], state["_writer"]
+        found = next((s for s in steps if s.number == number), None)
+        if found is None and writer is not None:
+            for s in writer:
+                steps.append(s)
+                if s.number == number:
+                    return s
+            state["_writer"] = None
+        return found if found is not None else next(s for s in steps if s.number == number)
+
+    def defer_steps(self, writer) -> None:
+        """Let ``writer`` (an iterator of the steps, in order) write the steps when read."""
+        self.__dict__["_steps"] = []
+        self.__dict__["_writer"] = iter(writer)
+
+    def __getstate__(self) -> dict:
+        """Copies and pickles hold the steps themselves (an iterator is neither)."""
+        self.steps  # noqa: B018  (writes them out)
+        return dict(self.__dict__)
 
     def problem_for(self, field_path: str) -> Problem | None:
         return next((p for p in self.problems if p.field == field_path), None)
