@@ -148,3 +148,19 @@ def test_the_profile_panels_say_gs_and_ounce_force(capsys, monkeypatch):
     assert "net acceleration [g's] against t [s]" in out and "drag [ozf] against t [s]" in out
     assert "[g]" not in out and "[oz]" not in out
 
+
+
+def test_a_library_motors_average_thrust_is_in_ounce_force(tmp_path, capsys):
+    """Today's motors: the note works the average thrust out of the file's impulse and burn
+    time; the result is a force (1 N = 1/0.278013851 ozf: 1 ozf = 0.028349523125 kg × g0)."""
+    text = SAMPLE.read_text(encoding="utf-8").replace('motor_data = "report"',
+                                                       'motor_data = "current"')
+    path = tmp_path / "today.toml"
+    path.write_text(text, encoding="utf-8")
+    out = _out(capsys, "solve", path)
+    found = re.search(r"impulse/burn time = ([\d.]+) N·s / ([\d.]+) s = ([\d.]+) (\S+);", out)
+    assert found, out
+    impulse, burn, thrust, unit = found.groups()
+    assert unit == "ozf"
+    ozf_per_n = 1 / (0.028349523125 * 9.80665)
+    assert float(thrust) == pytest.approx(float(impulse) / float(burn) * ozf_per_n, rel=2e-3)

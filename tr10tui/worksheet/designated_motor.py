@@ -286,7 +286,7 @@ def _library_data(lib, asked, bad_delay, plugged_name, notes, k, n) -> MotorData
     notes.insert(0, f"{lib.maker} {lib.designation} from the motor library ({lib.file}, "
                  f"{lib.data_source} data): average thrust = impulse/burn time = "
                  f"{lib.total_impulse_ns:.3f} N·s / {fmt.given(lib.burn_time_s)} s = "
-                 f"{thrust_oz:.2f} oz; weight {weight_oz:.3f} oz, propellant {prop_oz:.3f} oz")
+                 f"{thrust_oz:.2f} ozf; weight {weight_oz:.3f} oz, propellant {prop_oz:.3f} oz")
     code = code_of(lib.designation)
     return MotorData(
         designation=_shown(lib.designation, delay, plugged_name, open_delay),
