@@ -22,7 +22,6 @@ from textual.worker import Worker
 from tr10tui.app.commands import ExamplesProvider
 from tr10tui.app.file_actions import FileActions
 from tr10tui.app.session import Session
-from tr10tui.app.work_area.pickers import user_motors
 from tr10tui.app.work_area.screen import WorkAreaScreen
 from tr10tui.worksheet import Solution
 from tr10tui.worksheet import display_units as units
@@ -140,8 +139,8 @@ class WorkbookApp(App[int]):
         return self.work_area.solution
 
     def on_mount(self) -> None:
-        for problem in user_motors()[1]:  # a bad file in the motor folder: say so, carry on
-            self.notify(problem, title="Motor folder", severity="warning", timeout=10)
+        # The user's motor folder is scanned after the first frame (the work area's
+        # scan_motor_folder), and a bad file in it is said then.
         self._show_title()
 
     # ------------------------------------------------------------------ the worksheet

@@ -161,8 +161,15 @@ def user_motors() -> UserMotors:
     return UserMotors(tuple(options), tuple(problems), tuple(found))
 
 
+def user_motors_scanned() -> bool:
+    """True once :func:`user_motors` has scanned the folder (after the first frame: the
+    scan reads its .eng files with numpy, which costs the start a third of its time)."""
+    return user_motors.cache_info().currsize > 0
+
+
 def _listed() -> tuple[tuple[str, str], ...]:
-    return _catalogue_designations() + user_motors()[0]
+    """The motor fields' options: the catalogue's, and the user's once the folder is scanned."""
+    return _catalogue_designations() + (user_motors().options if user_motors_scanned() else ())
 
 
 def _listed_values() -> frozenset[str]:
@@ -184,8 +191,8 @@ def motor_options(current: str | None) -> list[tuple[Text, str]]:
 class MotorSelect(Select):
     """A stage's motor: shows the motor, and opens the motor picker (Enter, a click).
 
-    Its options are the report's designations, the user's motor files and the value
-    shown (the picker's list is made when it opens: the library's index is read then).
+    Its options are the report's designations, the user's motor files (once the folder is
+    scanned, after the first frame) and the value shown (the picker's list is made when it opens: the library's index is read then).
     """
 
     def __init__(self, k: int, value: str | None, **kwargs):
@@ -198,11 +205,12 @@ class MotorSelect(Select):
         #: The picker's last answer, read by :func:`set_stage_motor` (None: set directly).
         self.picked = None
 
-    def show_motor(self, value: str | None) -> None:
-        """Show ``value`` (None: no motor) without it counting as a pick."""
+    def show_motor(self, value: str | None, *, relist: bool = False) -> None:
+        """Show ``value`` (None: no motor) without it counting as a pick (``relist``: make
+        the list again, as after the user's motor folder is scanned)."""
         unlisted = bool(value) and value not in _listed_values()
         with self.prevent(Select.Changed):
-            if unlisted or self._unlisted:  # the list holds a motor of its own: make it again
+            if relist or unlisted or self._unlisted:  # the list holds a motor of its own
                 self.set_options(motor_options(value))
             self.value = value if value else Select.NULL
         self._unlisted = unlisted

@@ -40,6 +40,7 @@ from tr10tui.app.work_area.pickers import (
     booster_for,
     catalogue_tube,
     set_stage_motor,
+    user_motors,
 )
 from tr10tui.app.work_area.practice import Practice, PracticeRow, focus_answer
 from tr10tui.app.work_area.stage_editor import StageEditor
@@ -171,10 +172,23 @@ class WorkAreaScreen(Screen):
         await inputs
         await steps
         self._below_fold_mounted = True
+        self._scan_motor_folder()
         if self.layout_mode == WIDER:
             await self._mount_figure_pane()
         if self.focused is None and self.is_current:
             self.query_one("#title").focus()
+
+    def _scan_motor_folder(self) -> None:
+        """Scan the user's motor folder (after the first frame: it reads .eng files with
+        numpy): its motors join the motor fields' lists, and a bad file is said in words."""
+        found = user_motors()
+        for problem in found.problems:  # a bad file in the motor folder: say so, carry on
+            self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
+        if found.options:
+            for editor in self._editors:
+                select = editor.motor.control
+                select.show_motor(None if select.value is Select.NULL else str(select.value),
+                                  relist=True)
 
     # ------------------------------------------------------------------ the width
 

@@ -66,7 +66,7 @@ class StageEditor(Vertical):
     """
 
     def __init__(self, k: int, n: int, stage: Stage, system: str):
-        super().__init__(id=f"stage-{k}", classes="stage-editor")
+        super().__init__(id=f"stage-{k}", classes="stage-editor -first" if k == 1 else "stage-editor")
         self.k = k
         self.n = n
         self.stage = stage
