@@ -1,10 +1,27 @@
-"""A Static that costs nothing when what it shows is unchanged, and no layout when its size stays."""
+"""A Static that costs nothing when what it shows is unchanged, and no layout when its size
+stays; and :class:`StyledWhenMounted`, for widgets that get classes before they are mounted."""
 
 from textual.content import Content
-from textual.widgets import Static
+from textual.widgets import Button, Static
 
 
-class CachedStatic(Static):
+class StyledWhenMounted:
+    """A widget not restyled for a class it gets before it is in the DOM (a mixin).
+
+    Textual styles a node and all its parts again at each class it gains or loses, even
+    while the node is not mounted yet: an Input made ``compact`` loses, then gains,
+    ``-textual-compact``, then gains ``-valid`` at its first validation (five nodes styled
+    three times), and a field marked ``-unused`` before it is shown is styled for nothing.
+    A node is styled with the classes it has when it is mounted, so until then a class
+    change asks for nothing.
+    """
+
+    def update_node_styles(self, animate: bool = True) -> None:
+        if self._parent is not None:  # in the DOM (mounting or mounted)
+            super().update_node_styles(animate)  # type: ignore[misc]
+
+
+class CachedStatic(StyledWhenMounted, Static):
     """A Static that skips updates that change nothing, and layout when its size stays.
 
     Every keystroke updates a dozen of these; a layout pass of the whole work
@@ -38,3 +55,11 @@ class CachedStatic(Static):
         self.update(content, layout=not same_size)
         if self._hide_empty:
             self.display = bool(plain)
+
+
+class PlainButton(StyledWhenMounted, Button):
+    """A Button styled once as it mounts: it is made with the style class its ``flat``
+    watcher gives it on mounting ("-style-default"), so that watcher changes nothing."""
+
+    def __init__(self, *args, classes: str = "", **kwargs):
+        super().__init__(*args, classes=f"{classes} -style-default".strip(), **kwargs)

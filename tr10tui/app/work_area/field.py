@@ -12,7 +12,7 @@ from textual.geometry import Size
 from textual.reactive import Reactive
 from textual.widgets import Input, Label, Select
 
-from tr10tui.app.work_area.cached import CachedStatic
+from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
 from tr10tui.worksheet import display_units as units
 
 
@@ -22,7 +22,7 @@ class TypingTarget(Protocol):
     def field_typed(self, entry: "FieldInput", text: str) -> None: ...
 
 
-class FieldInput(Input):
+class FieldInput(StyledWhenMounted, Input):
     """An entry field bound to a worksheet path, typed in ``unit`` (a report unit)."""
 
     # Input grows its virtual size with every character, and Textual's Reactive for
@@ -48,7 +48,7 @@ class FieldInput(Input):
             self.value = text
 
 
-class Field(Horizontal):
+class Field(StyledWhenMounted, Horizontal):
     """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
 
     The label, the control, the unit (entry fields only), and a line that shows

@@ -74,16 +74,18 @@ class KeysFooter(Footer):
         if not self._bindings_ready:
             return
         active = self.screen.active_bindings
+        # "-compact" from the start: a FooterKey sets it on itself as it mounts (compact is
+        # its default), and a class set then styles the key and its parts again.
         for binding, enabled, tooltip in self.fitting(active):
             yield FooterKey(binding.key, self.app.get_key_display(binding), binding.description,
-                            binding.action, disabled=not enabled,
+                            binding.action, classes="-compact", disabled=not enabled,
                             tooltip=tooltip).data_bind(compact=Footer.compact)
         palette = self._palette(active)
         if palette is not None:
             binding, enabled, tooltip = palette
             yield FooterKey(binding.key, self.app.get_key_display(binding), binding.description,
-                            binding.action, classes="-command-palette", disabled=not enabled,
-                            tooltip=binding.tooltip or binding.description)
+                            binding.action, classes="-command-palette -compact",
+                            disabled=not enabled, tooltip=binding.tooltip or binding.description)
 
     def _state(self) -> tuple:
         """What the footer shows: each key, its words and whether it is on."""

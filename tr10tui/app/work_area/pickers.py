@@ -15,6 +15,7 @@ from typing import NamedTuple
 from rich.text import Text
 from textual.widgets import Select
 
+from tr10tui.app.work_area.cached import StyledWhenMounted
 from tr10tui.catalog import all_motors, all_tubes, designation, get_tube, resolve_designation
 from tr10tui.errors import Tr10Error
 from tr10tui.worksheet import fields
@@ -60,7 +61,7 @@ def tube_options(current: str | None = None) -> list[tuple[Text, str]]:
     return options
 
 
-class TubeSelect(Select):
+class TubeSelect(StyledWhenMounted, Select):
     """The catalogue's body tubes; blank means "I type the diameter"."""
 
     def __init__(self, value: str | None, **kwargs):
@@ -188,7 +189,7 @@ def motor_options(current: str | None) -> list[tuple[Text, str]]:
     return options
 
 
-class MotorSelect(Select):
+class MotorSelect(StyledWhenMounted, Select):
     """A stage's motor: shows the motor, and opens the motor picker (Enter, a click).
 
     Its options are the report's designations, the user's motor files (once the folder is

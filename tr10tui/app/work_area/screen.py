@@ -28,7 +28,7 @@ from textual.widgets import Button, Header, Select
 
 from tr10tui.app.session import Session
 from tr10tui.app.work_area import text
-from tr10tui.app.work_area.cached import CachedStatic
+from tr10tui.app.work_area.cached import CachedStatic, PlainButton
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
 from tr10tui.app.work_area.footer import KeysFooter
 from tr10tui.app.work_area.layout import CLASSES, NARROW, WIDER, InputGroup, layout_for
@@ -121,7 +121,7 @@ class WorkAreaScreen(Screen):
                        placeholder="0", hint="blank: sea level"),
                 self._temperature, self._rod]
         self._editors = self._stage_editors()
-        self._add_stage = Button("Add a stage below (a booster)", id="add-stage", compact=True)
+        self._add_stage = PlainButton("Add a stage below (a booster)", id="add-stage", compact=True)
         self._other_problems = CachedStatic("", id="other-problems")
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
