@@ -24,16 +24,19 @@ def make_app(path: str | Path | None = None, worksheet=None):
 
     Raises :class:`~tr10tui.errors.WorksheetFileError` when ``path`` cannot be read.
     """
-    from tr10tui.app.app import WorkbookApp
-    from tr10tui.app.session import Session
+    from tr10tui.app.startup import paused_collection
 
-    if worksheet is not None:
-        session = Session(worksheet, Path(path) if path is not None else None)
-    elif path is not None:
-        session = Session.open(Path(path))
-    else:
-        session = Session.new()
-    return WorkbookApp(session)
+    with paused_collection():  # no garbage to find among the modules and widgets made here
+        from tr10tui.app.app import WorkbookApp
+        from tr10tui.app.session import Session
+
+        if worksheet is not None:
+            session = Session(worksheet, Path(path) if path is not None else None)
+        elif path is not None:
+            session = Session.open(Path(path))
+        else:
+            session = Session.new()
+        return WorkbookApp(session)
 
 
 def run_app(path: str | None = None) -> int:

@@ -22,6 +22,7 @@ from textual.worker import Worker
 from tr10tui.app.commands import ExamplesProvider
 from tr10tui.app.file_actions import FileActions
 from tr10tui.app.session import Session
+from tr10tui.app.startup import pause_collection, resume_collection
 from tr10tui.app.work_area.screen import WorkAreaScreen
 from tr10tui.worksheet import Solution
 from tr10tui.worksheet import display_units as units
@@ -137,6 +138,14 @@ class WorkbookApp(App[int]):
     @property
     def solution(self) -> Solution:
         return self.work_area.solution
+
+    def on_load(self) -> None:
+        # No garbage collection from here to the frame after the first (the work area
+        # resumes it then, or on_unmount): tr10tui.app.startup says why.
+        pause_collection()
+
+    def on_unmount(self) -> None:
+        resume_collection()
 
     def on_mount(self) -> None:
         # The user's motor folder is scanned after the first frame (the work area's

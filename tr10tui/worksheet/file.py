@@ -32,7 +32,7 @@ import tomli_w
 
 from tr10tui.errors import WorksheetFileError
 from tr10tui.files import TEMP_SUFFIX, write_text_atomic
-from tr10tui.worksheet import document, schema, toml_text
+from tr10tui.worksheet import schema, toml_text
 from tr10tui.worksheet.model import OPENROCKET_KEYS, REPORT_KEYS, PracticeRecord, Stage, Worksheet
 from tr10tui.worksheet.schema import FORMAT, VERSION
 
@@ -255,12 +255,26 @@ def dumps(ws: Worksheet, results: dict | None = None) -> str:
                                  f"{err}") from None
     if ws.source_text is not None:
         try:
-            kept = document.update(ws.source_text, data)
+            kept = _document().update(ws.source_text, data)
         except Exception:  # noqa: BLE001 -- any tomlkit trouble: fall back to the canonical form
             kept = None
         if kept is not None and _reads_back_as(kept, data):
             return _same_line_ends(ws.source_text, kept, data)
     return canonical
+
+
+def _document():
+    """:mod:`tr10tui.worksheet.document` (tomlkit), imported at the first save, not at every
+    start of the workbook or the command line (~7 ms)."""
+    from tr10tui.worksheet import document
+
+    return document
+
+
+def __getattr__(name: str):
+    if name == "document":  # file.document, as before the import was deferred
+        return _document()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _same_line_ends(source: str, text: str, data: dict) -> str:
@@ -276,7 +290,7 @@ def _reads_back_as(text: str, data: dict) -> bool:
         again, raw = _read(text, Path("<check>"))
     except WorksheetFileError:
         return False
-    return document.same(to_data(again, raw.get("results")), data)
+    return _document().same(to_data(again, raw.get("results")), data)
 
 
 def _canonical(data: dict) -> str:
@@ -285,7 +299,7 @@ def _canonical(data: dict) -> str:
     Whatever is not written under a table header (a plain key, ``flights = []``,
     an inline array) goes first, before the tables, so that it stays top-level.
     """
-    head = {k: v for k, v in data.items() if not document.table_like(v)}
+    head = {k: v for k, v in data.items() if not _document().table_like(v)}
     tables = []
     for key, value in data.items():
         if key in head:

@@ -27,6 +27,7 @@ from textual.screen import Screen
 from textual.widgets import Button, Header, Select
 
 from tr10tui.app.session import Session
+from tr10tui.app.startup import resume_collection
 from tr10tui.app.work_area import text
 from tr10tui.app.work_area.cached import CachedStatic, PlainButton
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
@@ -172,6 +173,7 @@ class WorkAreaScreen(Screen):
         await inputs
         await steps
         self._below_fold_mounted = True
+        resume_collection()  # the start is over (tr10tui.app.startup)
         self._scan_motor_folder()
         if self.layout_mode == WIDER:
             await self._mount_figure_pane()

@@ -1,0 +1,48 @@
+"""The workbook's start-up: Python's cyclic garbage collector waits until the first frame.
+
+Starting the workbook makes some 30,000 objects (modules, classes, widgets, styles), nearly
+all of which live as long as the app.  While they are made, the collector runs again and
+again (about 145 times before the first frame, one a full collection of every object),
+looking for garbage that is not there: about 40 ms of CPU before the first frame against 12
+for a bare Textual app (measured with ``gc.callbacks``; /work/shared/performance.md §3 and
+tests/benchmarks/bench_app.py measure the start).  So the collector is paused while the app
+is imported and made (:func:`paused_collection`, in :func:`tr10tui.app.make_app`) and from
+the app's Load event to the frame after its first (:func:`pause_collection`,
+:func:`resume_collection`, called by the app and the work area); it runs as usual from then
+on, and collects whatever the start left.  Nothing is frozen or lost: only delayed.
+
+A collector paused by someone else (``gc.isenabled()`` false) is left as it is.
+"""
+
+import gc
+from contextlib import contextmanager
+
+_paused = False
+
+
+def pause_collection() -> None:
+    """Pause the cyclic garbage collector, if it runs, until :func:`resume_collection`."""
+    global _paused
+    if gc.isenabled():
+        gc.disable()
+        _paused = True
+
+
+def resume_collection() -> None:
+    """Let the collector run again, if :func:`pause_collection` paused it (else nothing)."""
+    global _paused
+    if _paused:
+        _paused = False
+        gc.enable()
+
+
+@contextmanager
+def paused_collection():
+    """The collector paused inside the ``with`` block (as it was after it, whatever happens)."""
+    was_paused = _paused
+    pause_collection()
+    try:
+        yield
+    finally:
+        if not was_paused:
+            resume_collection()
