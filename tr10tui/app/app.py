@@ -140,8 +140,8 @@ class WorkbookApp(App[int]):
         return self.work_area.solution
 
     def on_load(self) -> None:
-        # No garbage collection from here to the frame after the first (the work area
-        # resumes it then, or on_unmount): tr10tui.app.startup says why.
+        # No garbage collection from here until the work area is all on screen (it resumes
+        # it then, or on_unmount does): tr10tui.app.startup says why.
         pause_collection()
 
     def on_unmount(self) -> None:

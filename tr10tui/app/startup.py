@@ -7,9 +7,11 @@ looking for garbage that is not there: about 40 ms of CPU before the first frame
 for a bare Textual app (measured with ``gc.callbacks``; /work/shared/performance.md §3 and
 tests/benchmarks/bench_app.py measure the start).  So the collector is paused while the app
 is imported and made (:func:`paused_collection`, in :func:`tr10tui.app.make_app`) and from
-the app's Load event to the frame after its first (:func:`pause_collection`,
-:func:`resume_collection`, called by the app and the work area); it runs as usual from then
-on, and collects whatever the start left.  Nothing is frozen or lost: only delayed.
+the app's Load event until the whole work area is on screen, the frame after the steps
+below the fold mounted (:func:`pause_collection`, :func:`resume_collection`, called by the
+app and the work area; the app resumes it on unmounting too, should it quit before); it
+runs as usual from then on, and collects whatever the start left.  Nothing is frozen or
+lost: only delayed.
 
 A collector paused by someone else (``gc.isenabled()`` false) is left as it is.
 """

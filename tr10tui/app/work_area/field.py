@@ -10,7 +10,7 @@ from typing import Protocol
 from textual.containers import Horizontal
 from textual.geometry import Size
 from textual.reactive import Reactive
-from textual.widgets import Input, Label, Select
+from textual.widgets import Input, Select, Static
 
 from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
 from tr10tui.worksheet import display_units as units
@@ -48,6 +48,10 @@ class FieldInput(StyledWhenMounted, Input):
             self.value = text
 
 
+class FieldLabel(StyledWhenMounted, Static):
+    """A field's label."""
+
+
 class Field(StyledWhenMounted, Horizontal):
     """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
 
@@ -69,7 +73,9 @@ class Field(StyledWhenMounted, Horizontal):
         self._unit_text = self._info_text = None
 
     def compose(self):
-        yield Label(self.label, classes="field-label")
+        # A Static, not a Label (a Static of width auto, which the CSS sets to 24 here): each
+        # Label is matched against the Label rules too, and their CSS parsed at start-up.
+        yield FieldLabel(self.label, classes="field-label")
         yield self.control
         if self._bare:
             return

@@ -13,8 +13,9 @@ summary stays in view above them at every size.
 What a keystroke costs is kept small: the field calls :meth:`WorkAreaScreen.field_typed`
 directly, the summary and the fields' problems are shown at once, and the steps (and the
 figure pane) after the next frame (a burst of keys is solved once a frame).  Only the
-rocket's and the motors' inputs are mounted before the first frame; the drag and site
-inputs and the steps follow right after.
+rocket's and the motors' inputs are mounted before the first frame; the add-stage button,
+the drag and site inputs and the steps follow right after, and then the user's motor
+folder is scanned.  Widgets are styled once, as they mount (cached.StyledWhenMounted).
 """
 
 from pathlib import Path
@@ -127,8 +128,7 @@ class WorkAreaScreen(Screen):
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
         parts = {"rocket": rocket,
-                 "motors": (Vertical(*self._editors, id="stages"), self._add_stage,
-                            self._other_problems),
+                 "motors": (Vertical(*self._editors, id="stages"),),
                  "drag": (*drag, self._drag_note), "site": site}
         self._groups = {name: InputGroup(step, heading, *parts[name], id=f"{name}-inputs")
                         for name, step, heading in text.INPUT_GROUPS}
@@ -167,30 +167,32 @@ class WorkAreaScreen(Screen):
     async def _mount_below_fold(self) -> None:
         """The drag and site inputs and the steps, mounted after the first frame (each step
         draws itself on mount); the figure pane too when the screen is that wide."""
-        # Both at once: one round of mounting and one layout, not two.
+        # All at once: one round of mounting and one layout, not three.  The add-stage
+        # button too: the first Button brings Button's 57 rules to parse and match.
+        below = self._groups["motors"].mount_all([self._add_stage, self._other_problems])
         inputs = self.query_one("#inputs").mount_all([self._groups["drag"], self._groups["site"]])
         steps = self.query_one("#steps").mount_all([self._views[n] for n in STEP_NUMBERS])
+        await below
         await inputs
         await steps
         self._below_fold_mounted = True
-        resume_collection()  # the start is over (tr10tui.app.startup)
-        self._scan_motor_folder()
+        self.call_after_refresh(self._started)
         if self.layout_mode == WIDER:
             await self._mount_figure_pane()
         if self.focused is None and self.is_current:
             self.query_one("#title").focus()
 
-    def _scan_motor_folder(self) -> None:
-        """Scan the user's motor folder (after the first frame: it reads .eng files with
-        numpy): its motors join the motor fields' lists, and a bad file is said in words."""
+    def _started(self) -> None:
+        """The whole work area is on screen: the garbage collector runs again (it waited,
+        tr10tui.app.startup), and the user's motor folder is scanned (it reads .eng files
+        with numpy): its motors join the motor fields' lists, a bad file is said in words."""
+        resume_collection()
         found = user_motors()
         for problem in found.problems:  # a bad file in the motor folder: say so, carry on
             self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
-        if found.options:
-            for editor in self._editors:
-                select = editor.motor.control
-                select.show_motor(None if select.value is Select.NULL else str(select.value),
-                                  relist=True)
+        for select in (e.motor.control for e in self._editors) if found.options else ():
+            select.show_motor(None if select.value is Select.NULL else str(select.value),
+                              relist=True)
 
     # ------------------------------------------------------------------ the width
 
