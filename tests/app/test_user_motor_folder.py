@@ -28,6 +28,7 @@ async def test_a_downloaded_curve_can_be_picked_and_flies(motor_folder):
     async with running(app, (120, 40)) as pilot:
         # The broken file is reported in words, and the app carries on.
         assert any("broken.eng" in str(n.message) for n in app._notifications)
+        assert __import__("gc").isenabled()  # the start's pause is over (tr10tui.app.startup)
         select = app.query_one("#stage-1-motor", MotorSelect)
         value = file_value(str(motor_folder / "Estes_C6_1.eng"), "C6-5")
         assert value in {v for _, v in select._options}
