@@ -10,9 +10,9 @@ from typing import Protocol
 from textual.containers import Horizontal
 from textual.geometry import Size
 from textual.reactive import Reactive
-from textual.widgets import Input, Label, Select
+from textual.widgets import Input, Select, Static
 
-from tr10tui.app.work_area.cached import CachedStatic
+from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
 from tr10tui.worksheet import display_units as units
 
 
@@ -22,7 +22,7 @@ class TypingTarget(Protocol):
     def field_typed(self, entry: "FieldInput", text: str) -> None: ...
 
 
-class FieldInput(Input):
+class FieldInput(StyledWhenMounted, Input):
     """An entry field bound to a worksheet path, typed in ``unit`` (a report unit)."""
 
     # Input grows its virtual size with every character, and Textual's Reactive for
@@ -48,7 +48,11 @@ class FieldInput(Input):
             self.value = text
 
 
-class Field(Horizontal):
+class FieldLabel(StyledWhenMounted, Static):
+    """A field's label."""
+
+
+class Field(StyledWhenMounted, Horizontal):
     """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
 
     The label, the control, the unit (entry fields only), and a line that shows
@@ -69,7 +73,9 @@ class Field(Horizontal):
         self._unit_text = self._info_text = None
 
     def compose(self):
-        yield Label(self.label, classes="field-label")
+        # A Static, not a Label (a Static of width auto, which the CSS sets to 24 here): each
+        # Label is matched against the Label rules too, and their CSS parsed at start-up.
+        yield FieldLabel(self.label, classes="field-label")
         yield self.control
         if self._bare:
             return

@@ -12,9 +12,10 @@ summary stays in view above them at every size.
 
 What a keystroke costs is kept small: the field calls :meth:`WorkAreaScreen.field_typed`
 directly, the summary and the fields' problems are shown at once, and the steps (and the
-figure pane) after the next frame (a burst of keys is solved once a frame).  Only the
-rocket's and the motors' inputs are mounted before the first frame; the drag and site
-inputs and the steps follow right after.
+figure pane) after the next frame (a burst of keys is solved once a frame).  The first
+frame holds the summary and step 1's inputs (the rocket); the motors, drag and site inputs
+and the steps follow right after (each ~1 ms a widget to mount and style), then the user's
+motor folder is scanned.  Widgets are styled once, as they mount (cached.StyledWhenMounted).
 """
 
 from pathlib import Path
@@ -27,8 +28,9 @@ from textual.screen import Screen
 from textual.widgets import Button, Header, Select
 
 from tr10tui.app.session import Session
+from tr10tui.app.startup import resume_collection
 from tr10tui.app.work_area import text
-from tr10tui.app.work_area.cached import CachedStatic
+from tr10tui.app.work_area.cached import CachedStatic, PlainButton
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
 from tr10tui.app.work_area.footer import KeysFooter
 from tr10tui.app.work_area.layout import CLASSES, NARROW, WIDER, InputGroup, layout_for
@@ -40,6 +42,7 @@ from tr10tui.app.work_area.pickers import (
     booster_for,
     catalogue_tube,
     set_stage_motor,
+    user_motors,
 )
 from tr10tui.app.work_area.practice import Practice, PracticeRow, focus_answer
 from tr10tui.app.work_area.stage_editor import StageEditor
@@ -120,7 +123,7 @@ class WorkAreaScreen(Screen):
                        placeholder="0", hint="blank: sea level"),
                 self._temperature, self._rod]
         self._editors = self._stage_editors()
-        self._add_stage = Button("Add a stage below (a booster)", id="add-stage", compact=True)
+        self._add_stage = PlainButton("Add a stage below (a booster)", id="add-stage", compact=True)
         self._other_problems = CachedStatic("", id="other-problems")
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
@@ -138,9 +141,9 @@ class WorkAreaScreen(Screen):
         yield Header(icon="▲")
         yield self._summary
         with ScrollableContainer(id="work-area"):
-            # Below the fold: the drag and site inputs and the steps (_mount_below_fold).
-            yield VerticalScroll(self._groups["rocket"], self._groups["motors"], id="inputs",
-                                 can_focus=False)
+            # The rest after the first frame: the motors, drag and site inputs and the
+            # steps (_mount_below_fold).
+            yield VerticalScroll(self._groups["rocket"], id="inputs", can_focus=False)
             yield VerticalScroll(id="steps", can_focus=False)
         yield KeysFooter()
 
@@ -163,18 +166,32 @@ class WorkAreaScreen(Screen):
             event.refresh_styles = False
 
     async def _mount_below_fold(self) -> None:
-        """The drag and site inputs and the steps, mounted after the first frame (each step
-        draws itself on mount); the figure pane too when the screen is that wide."""
+        """The motors, drag and site inputs and the steps, mounted after the first frame
+        (each step draws itself on mount); the figure pane too when the screen is that wide."""
         # Both at once: one round of mounting and one layout, not two.
-        inputs = self.query_one("#inputs").mount_all([self._groups["drag"], self._groups["site"]])
+        groups = [self._groups[name] for name in ("motors", "drag", "site")]
+        inputs = self.query_one("#inputs").mount_all(groups)
         steps = self.query_one("#steps").mount_all([self._views[n] for n in STEP_NUMBERS])
         await inputs
         await steps
         self._below_fold_mounted = True
+        self.call_after_refresh(self._started)
         if self.layout_mode == WIDER:
             await self._mount_figure_pane()
         if self.focused is None and self.is_current:
             self.query_one("#title").focus()
+
+    def _started(self) -> None:
+        """The whole work area is on screen: the garbage collector runs again (it waited,
+        tr10tui.app.startup), and the user's motor folder is scanned (it reads .eng files
+        with numpy): its motors join the motor fields' lists, a bad file is said in words."""
+        resume_collection()
+        found = user_motors()
+        for problem in found.problems:  # a bad file in the motor folder: say so, carry on
+            self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
+        for select in (e.motor.control for e in self._editors) if found.options else ():
+            select.show_motor(None if select.value is Select.NULL else str(select.value),
+                              relist=True)
 
     # ------------------------------------------------------------------ the width
 
