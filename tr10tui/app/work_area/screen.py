@@ -12,10 +12,10 @@ summary stays in view above them at every size.
 
 What a keystroke costs is kept small: the field calls :meth:`WorkAreaScreen.field_typed`
 directly, the summary and the fields' problems are shown at once, and the steps (and the
-figure pane) after the next frame (a burst of keys is solved once a frame).  The first
-frame holds the summary and step 1's inputs (the rocket); the motors, drag and site inputs
-and the steps follow right after (each ~1 ms a widget to mount and style), then the user's
-motor folder is scanned.  Widgets are styled once, as they mount (cached.StyledWhenMounted).
+figure pane) after the next frame (a burst of keys is solved once a frame).  Only the
+rocket's and the motors' inputs are mounted before the first frame; the add-stage button,
+the drag and site inputs and the steps follow right after, and then the user's motor
+folder is scanned.  Widgets are styled once, as they mount (cached.StyledWhenMounted).
 """
 
 from pathlib import Path
@@ -128,8 +128,7 @@ class WorkAreaScreen(Screen):
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
         parts = {"rocket": rocket,
-                 "motors": (Vertical(*self._editors, id="stages"), self._add_stage,
-                            self._other_problems),
+                 "motors": (Vertical(*self._editors, id="stages"),),
                  "drag": (*drag, self._drag_note), "site": site}
         self._groups = {name: InputGroup(step, heading, *parts[name], id=f"{name}-inputs")
                         for name, step, heading in text.INPUT_GROUPS}
@@ -141,9 +140,9 @@ class WorkAreaScreen(Screen):
         yield Header(icon="▲")
         yield self._summary
         with ScrollableContainer(id="work-area"):
-            # The rest after the first frame: the motors, drag and site inputs and the
-            # steps (_mount_below_fold).
-            yield VerticalScroll(self._groups["rocket"], id="inputs", can_focus=False)
+            # Below the fold: the drag and site inputs and the steps (_mount_below_fold).
+            yield VerticalScroll(self._groups["rocket"], self._groups["motors"], id="inputs",
+                                 can_focus=False)
             yield VerticalScroll(id="steps", can_focus=False)
         yield KeysFooter()
 
@@ -166,12 +165,14 @@ class WorkAreaScreen(Screen):
             event.refresh_styles = False
 
     async def _mount_below_fold(self) -> None:
-        """The motors, drag and site inputs and the steps, mounted after the first frame
-        (each step draws itself on mount); the figure pane too when the screen is that wide."""
-        # Both at once: one round of mounting and one layout, not two.
-        groups = [self._groups[name] for name in ("motors", "drag", "site")]
-        inputs = self.query_one("#inputs").mount_all(groups)
+        """The drag and site inputs and the steps, mounted after the first frame (each step
+        draws itself on mount); the figure pane too when the screen is that wide."""
+        # All at once: one round of mounting and one layout, not three.  The add-stage
+        # button too: the first Button brings Button's 57 rules to parse and match.
+        below = self._groups["motors"].mount_all([self._add_stage, self._other_problems])
+        inputs = self.query_one("#inputs").mount_all([self._groups["drag"], self._groups["site"]])
         steps = self.query_one("#steps").mount_all([self._views[n] for n in STEP_NUMBERS])
+        await below
         await inputs
         await steps
         self._below_fold_mounted = True
