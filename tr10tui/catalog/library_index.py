@@ -18,7 +18,6 @@ import functools
 import json
 import re
 from dataclasses import dataclass, fields
-from importlib.resources import files
 
 from tr10tui.catalog.designations import IMPULSE_CLASSES, class_bounds
 from tr10tui.errors import CatalogError
@@ -254,6 +253,8 @@ def load_index_bytes(data: bytes) -> LibraryIndex:
 @functools.lru_cache(maxsize=1)
 def bundled_index() -> LibraryIndex:
     """The bundled index, read once (a :class:`~tr10tui.errors.CatalogError` if damaged)."""
+    from importlib.resources import files  # its zipfile import: only once a library motor is read
+
     try:
         data = files(LIBRARY_PACKAGE).joinpath(INDEX_NAME).read_bytes()
     except OSError:
@@ -263,6 +264,8 @@ def bundled_index() -> LibraryIndex:
 
 @functools.cache
 def _curve(name: str, sha1: str, total_impulse_ns: float):
+    from importlib.resources import files
+
     from tr10tui.catalog.eng import EngFileError  # numpy: only when a curve is needed
     from tr10tui.catalog.motorfile import parse_motor_bytes
 

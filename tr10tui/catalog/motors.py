@@ -22,7 +22,7 @@ import operator
 import re
 import tomllib
 from dataclasses import dataclass
-from importlib.resources import files
+from pathlib import Path
 
 from tr10tui.catalog.designations import IMPULSE_CLASSES, impulse_class
 from tr10tui.errors import CatalogError
@@ -204,7 +204,7 @@ def _motor_from_table(table: dict, position: int) -> Motor:
 @functools.cache
 def _catalogue() -> tuple[Motor, ...]:
     """The motors of motors.toml, ordered by impulse class (stable), read once."""
-    text = (files("tr10tui.catalog") / "motors.toml").read_text(encoding="utf-8")
+    text = Path(__file__).with_name("motors.toml").read_text(encoding="utf-8")
     motors = [_motor_from_table(t, i) for i, t in enumerate(tomllib.loads(text)["motor"])]
     for motor in motors:
         if not set(motor.discontinued_delays) <= set(motor.delays):

@@ -16,7 +16,7 @@ import math
 import re
 import tomllib
 from dataclasses import dataclass
-from importlib.resources import files
+from pathlib import Path
 
 from tr10tui.errors import CatalogError
 
@@ -93,7 +93,7 @@ class BodyTube:
 @functools.cache
 def _catalogue() -> tuple[BodyTube, ...]:
     """The tubes of tubes.toml, in order of increasing diameter, read once."""
-    text = (files("tr10tui.catalog") / "tubes.toml").read_text(encoding="utf-8")
+    text = Path(__file__).with_name("tubes.toml").read_text(encoding="utf-8")
     tubes = []
     required = {"name", "diameter_in", "source"}
     inside = {"inside_diameter_in", "inside_source"}
