@@ -73,23 +73,6 @@ def problem_text(screen) -> str:
 # --------------------------------------------------------------------------- each screen opens
 
 
-@pytest.mark.parametrize("key, cls", [(k, c) for k, _t, _h, c in STUDIES])
-async def test_every_screen_opens_draws_and_closes(key, cls):
-    ws = sample()
-    before = ws.copy()
-    app = Host(cls(ws))
-    async with running(app, SIZE) as pilot:
-        await settle(pilot)
-        screen = app.screen
-        assert isinstance(screen, cls) and problem_text(screen) == ""
-        for plot in screen.query(StudyPlot):
-            assert plot.painted >= 1
-        await pilot.press("escape")
-        await settle(pilot)
-    assert app.result is None  # nothing changed
-    assert ws == before  # the screen worked on a copy
-
-
 # --------------------------------------------------------------------------- Experiment 2
 
 
@@ -354,16 +337,21 @@ FIRST_FIELD = {"drag-free": "drag-table", "measure-cd": "flight-apogee",
                "optimum-weight": "optimum-plot", "rank-motors": "rod-length"}
 
 
-async def test_every_screen_at_80x24_focuses_its_first_field_fits_and_labels_its_fields():
-    """One session, every screen in turn: focus, width, labels and words (independent checks)."""
+async def test_every_screen_draws_at_80x24_focuses_its_first_field_fits_and_closes():
+    """One session, every screen in turn: it draws, focus, width, labels and words
+    (independent checks), and escape changes nothing."""
     app = NoAutoFocusHost()
     async with running(app, (80, 24)) as pilot:
         for key, _title, _help, cls in STUDIES:
             ws = load(WORKSHEETS / "scrambler.toml") if key == "clusters" else sample()
-            app.push_screen(cls(ws))
+            before = ws.copy()
+            app.result = "not dismissed"
+            app.push_screen(cls(ws), callback=app.done)
             await settle(pilot)
             screen = app.screen
             assert isinstance(screen, cls) and problem_text(screen) == "", key
+            for plot in screen.query(StudyPlot):
+                assert plot.painted >= 1, key
             assert app.focused is not None and app.focused.id == FIRST_FIELD[key], key
             # Nothing past the right edge: every widget shown lies inside the 80 columns,
             # and no table has columns to scroll to.
@@ -388,6 +376,8 @@ async def test_every_screen_at_80x24_focuses_its_first_field_fits_and_labels_its
                 assert 2.5 <= C6["thrust"] / (2.8 + C6["weight"] + end) <= 3.0
             await pilot.press("escape")
             await settle(pilot)
+            assert app.result is None, key  # nothing changed
+            assert ws == before, key  # the screen worked on a copy
 
 
 async def test_add_flight_leaves_the_focus_where_the_next_apogee_goes():

@@ -108,8 +108,8 @@ async def test_the_reading_is_on_screen(sample):
         assert read == pytest.approx(beta0 / g * math.log(math.cosh(g * 0.32 * math.sqrt(a / beta0))),
                                      rel=0.01)
         assert len(re.findall(r" → ", line)) == len(screen.chart.curves)  # every curve read
-        for _ in range(40):  # the cursor stops at the chart's right edge
-            await pilot.press("right")
+        screen.stop = len(screen.stops) - 2  # the cursor stops at the chart's right edge
+        await pilot.press("right", "right")
         assert _cursor_x(screen) == pytest.approx(screen.chart.x_range[1])
         await pilot.press("n")
         assert "V_B = 281.7 ft/s" in _text(screen.query_one("#figure-reading", Static))
@@ -128,16 +128,19 @@ async def test_without_colour_each_curve_has_its_character(sample, monkeypatch):
         assert "@" in plot and "*" in plot
 
 
-@pytest.mark.parametrize(("step", "key"), [("2", "2"), ("3", "1"), ("4", "5A"), ("5", "1"),
-                                           ("6", "11A"), ("8", "11B")])
-async def test_each_chart_step_opens_its_figure(sample, step, key):
-    app = Host(FigureScreen.for_step(sample, step))
+async def test_each_chart_step_opens_its_figure(sample):
+    app = Host(FigureScreen.for_step(sample, "2"))
     async with running(app, SIZE) as pilot:
-        await pilot.pause()
-        assert app.screen.figure == key
-        await pilot.press("escape")
-        await pilot.pause()
-        assert app.dismissed and not isinstance(app.screen, FigureScreen)
+        for step, key in [("2", "2"), ("3", "1"), ("4", "5A"), ("5", "1"), ("6", "11A"),
+                          ("8", "11B")]:
+            if step != "2":
+                app.dismissed = False
+                app.push_screen(FigureScreen.for_step(sample, step), callback=app._on_dismiss)
+            await pilot.pause()
+            assert app.screen.figure == key, step
+            await pilot.press("escape")
+            await pilot.pause()
+            assert app.dismissed and not isinstance(app.screen, FigureScreen), step
 
 
 @pytest.mark.parametrize("step", ["1", "7"])
