@@ -6,11 +6,18 @@ marked ``tui`` (it starts a Textual app), so ``pytest -m "not tui"`` runs the
 headless suite alone.
 """
 
+import sys
 from pathlib import Path
 
 import pytest
 
 from tests.helpers.paths import DATA, SAMPLE, WORKSHEETS
+
+# pytest rewrites each test module's asserts as it imports it (about 3 s of CPU per worker
+# for this suite) and keeps the result in __pycache__, as Python keeps any module's
+# bytecode; with PYTHONDONTWRITEBYTECODE set (some machines set it) it would redo that at
+# every run.  A first run in a clone still does it once.
+sys.dont_write_bytecode = False
 
 _APP_TESTS = Path(__file__).resolve().parent / "app"
 

@@ -2,7 +2,8 @@
 
 Each package is imported in a fresh interpreter (a subprocess), so that nothing
 another test imported can hide or cause a leak: first the package alone, then
-every submodule in it, naming the first one that pulls a UI package in.  Extend
+every submodule in it, naming the first one that pulls a UI package in (the
+package itself when it does).  Extend
 CORE_MODULES as the headless packages grow.
 """
 
@@ -74,13 +75,8 @@ def _probe(module, scope):
 
 
 @pytest.mark.parametrize("module", CORE_MODULES)
-def test_importing_the_package_loads_no_ui(module):
-    found = _probe(module, "package")
-    assert found == {}, f"importing {module} loads {', '.join(found[module][:5])}"
-
-
-@pytest.mark.parametrize("module", CORE_MODULES)
-def test_importing_every_submodule_loads_no_ui(module):
+def test_importing_the_package_and_every_submodule_loads_no_ui(module):
+    """The package alone first (named when it leaks), then each submodule in turn."""
     found = _probe(module, "all")
     for culprit, ui in found.items():
         pytest.fail(f"importing {culprit} loads {', '.join(ui[:5])}")

@@ -58,6 +58,7 @@ def _apogee_in(words: str) -> str:
 # --------------------------------------------------------------------------- the work area
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_picker_ledger_and_profile_models_in_one_session():
     app = make_app()  # the report's sample problem, on the report's motor figures
     async with running(app, SIZE) as pilot:
@@ -170,6 +171,7 @@ async def _open(pilot, name: str) -> None:
     await pilot.press("enter")
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_ctrl_o_imports_an_ork_configuration_and_saves_a_worksheet_beside_it(
         tmp_path, monkeypatch):
     name = "A simple model rocket.ork"
@@ -241,6 +243,7 @@ class Host(App):
         self.result = value
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_experiment_2_adds_a_flight_from_a_log_and_fits_its_trace(tmp_path):
     path = write_worksheet(tmp_path, tube="BT-20", empty=1.0, cd=0.75,
                            stages=(("B6-4", 1, None),))

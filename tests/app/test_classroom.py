@@ -4,6 +4,7 @@ file without asking), and a new practice problem opened in practice mode."""
 import re
 import shutil
 
+import pytest
 from textual.command import CommandList
 
 from tests.helpers.app import WORKSHEETS, running, until
@@ -33,6 +34,7 @@ async def _name(pilot, path=None) -> str:
     return suggestion
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_print_a_page_writes_beside_the_worksheet_and_asks_before_replacing(tmp_path):
     sheet = tmp_path / "sample-problem.toml"
     shutil.copy(WORKSHEETS / "sample-problem.toml", sheet)
@@ -80,6 +82,7 @@ async def test_print_a_page_writes_beside_the_worksheet_and_asks_before_replacin
                                                              "sample-problem.toml"]
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_a_new_practice_problem_opens_in_practice_mode_from_the_palette():
     app = make_app()
     async with running(app, size=(100, 40)) as pilot:

@@ -1,5 +1,7 @@
 """Files in the workbook: save, save as, open, new, the unsaved-changes prompt, failed saves."""
 
+import pytest
+
 from tests.helpers.app import WORKSHEETS, click, results, running, summary, type_into, until
 from tr10tui.app import make_app, run_app
 from tr10tui.app.dialogs import ChoiceScreen, MessageScreen, OpenScreen, PathScreen
@@ -85,6 +87,7 @@ async def test_quitting_with_unsaved_changes_asks_first():
     assert app.return_code == 0
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_new_with_unsaved_changes_can_save_first_then_open_through_the_file_picker(
         tmp_path, monkeypatch):
     target = tmp_path / "kept.toml"

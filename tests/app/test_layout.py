@@ -80,7 +80,9 @@ async def _in_view(pilot, widget) -> None:
     assert app.focused is widget, widget
 
 
-@pytest.mark.parametrize("size", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
+@pytest.mark.parametrize("size", [pytest.param(size, id=f"{size[0]}x{size[1]}",
+                                               marks=[pytest.mark.slow] if size[0] >= 200 else [])
+                                  for size in SIZES])  # 200x50 also has its snapshot test
 async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
     width, height = size
     app = make_app()  # the report's sample problem
@@ -122,6 +124,7 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
             assert {"f8", "f9", "f7", "f1", "ctrl+s", "ctrl+o"} <= set(_footer_keys(app))
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_the_footer_keeps_its_keys_after_practice_mode_and_a_dialog():
     from tr10tui.app.dialogs import ChoiceScreen, HelpScreen, key_name
 
@@ -172,6 +175,7 @@ async def test_the_footer_keeps_its_keys_after_practice_mode_and_a_dialog():
         assert not any(k.has_class("-disabled") for k in footer.query(FooterKey))
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_a_typed_cda_leaves_c_d_unused_and_the_figure_pane_follows_the_focus(monkeypatch):
     from tr10tui.app.work_area import screen as work_area
 

@@ -4,6 +4,7 @@ Enter moving on, nothing given away, and the score kept in the worksheet."""
 import re
 import tomllib
 
+import pytest
 from textual.widgets import Button, Input
 
 from tests.helpers.app import WORKSHEETS, click, results, running, step_text, summary, text
@@ -40,6 +41,7 @@ async def _answer(pilot, number: str, key: str, value: str) -> str:
     return _mark(pilot.app, number, key)
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_practice_marks_answers_moves_on_and_explains_the_reports_readings():
     app = make_app()  # the report's sample problem
     async with running(app, size=(100, 40)) as pilot:
@@ -179,6 +181,7 @@ async def _walk(pilot, order, *, every: bool = True) -> None:
     assert app.query_one("#verdict").display == every
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_no_value_of_an_unanswered_step_appears_anywhere_on_the_screen():
     app = make_app()  # the sample problem, the last step first
     async with running(app, size=(100, 40)) as pilot:

@@ -30,6 +30,7 @@ MODEL_APOGEE_FT = {
 }
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_a_worksheet_from_the_command_line_and_each_bundled_one_show_their_apogees():
     app = make_app(WORKSHEETS / "astron-alpha.toml")
     async with running(app) as pilot:
@@ -261,6 +262,7 @@ async def test_the_delay_verdict_stands_out_and_the_units_switch_works():
         assert "ft" in summary(app)
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_at_80_by_24_the_summary_stays_in_view_and_help_and_themes_work():
     from tr10tui.app.dialogs import HelpScreen
 
