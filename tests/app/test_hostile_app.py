@@ -9,6 +9,8 @@ screen shows no NaN or infinity, and what was typed is still in its field.
 
 import random
 
+from textual.widgets import Input
+
 from tests.helpers.app import key_event, running, settle, summary, type_into
 from tr10tui.app import make_app
 from tr10tui.worksheet import sample_problem
@@ -43,6 +45,16 @@ async def test_extreme_values_typed_are_problems_not_crashes():
             _no_nan_on_screen(app)
             await type_into(pilot, field, "" if field != "diameter" else "0.736")
         assert app.solution.ok
+        # A title stops at the longest a worksheet file may hold (1,000 characters, as the
+        # file's schema says), so what is typed can always be saved.
+        title = app.query_one("#title", Input)
+        title.value = "x" * 999
+        title.cursor_position = 999
+        title.focus()
+        for key in "ab":
+            app.post_message(key_event(key))
+        await pilot.pause()
+        assert title.value == "x" * 999 + "a"
 
 
 async def test_a_file_far_outside_a_model_rocket_opens_with_its_problem(tmp_path):

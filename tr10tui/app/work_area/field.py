@@ -14,6 +14,7 @@ from textual.widgets import Input, Select, Static
 
 from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
 from tr10tui.worksheet import display_units as units
+from tr10tui.worksheet.schema import MAX_TITLE_CHARS
 
 
 class TypingTarget(Protocol):
@@ -32,6 +33,8 @@ class FieldInput(StyledWhenMounted, Input):
 
     def __init__(self, path: str, unit: str = "", **kwargs):
         kwargs.setdefault("compact", True)
+        if path == "title":  # the longest a worksheet file may hold: typing stops there
+            kwargs.setdefault("max_length", MAX_TITLE_CHARS)
         classes = kwargs.pop("classes", "")
         super().__init__(classes=f"field-input {classes}".strip(), select_on_focus=False, **kwargs)
         self.path = path
