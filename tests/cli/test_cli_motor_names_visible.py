@@ -5,6 +5,7 @@ The expected text is the name with ESC written as the four characters ``\\x1b``,
 tr10tui.textsafe documents it, worked out here with ``str.replace``.
 """
 
+import json
 import shutil
 
 import pytest
@@ -59,3 +60,18 @@ def test_motors_user_shows_the_folder_and_names_visible(folder, capsys):
     # a name with an escape is left out of the catalogue, and said so, visibly
     assert any(line.startswith(f"left out: {shown(folder / f'A8{RED}x.eng')}: ")
                for line in lines), out
+
+
+def test_motors_user_json_escapes_every_control(tmp_path, monkeypatch, capsys):
+    """JSON escapes C0 controls itself; DEL and the C1 controls (U+009B is a terminal's CSI)
+    it would leave raw with its letters kept readable: they are escaped as well, and the
+    JSON still reads back to the same names."""
+    box = tmp_path / "motors\x9bred\x7f"
+    box.mkdir()
+    shutil.copy(DATA / "Estes_C6.eng", box / "Estes_C6.eng")
+    monkeypatch.setenv("TR10TUI_MOTOR_DIR", str(box))
+    assert main(["motors", "--user", "--json"]) == 0
+    out = capsys.readouterr().out
+    assert not any(0x7F <= ord(c) <= 0x9F for c in out)
+    assert "\\u009b" in out and "\\u007f" in out
+    assert str(box) in json.dumps(json.loads(out), ensure_ascii=False)

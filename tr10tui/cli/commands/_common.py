@@ -19,6 +19,7 @@ import argparse
 import contextlib
 import json
 import math
+import re
 from pathlib import Path
 
 from tr10tui.cli.options import add_worksheet_file
@@ -164,9 +165,20 @@ def settings_for(args, ws, table: str, name: str, keys: dict) -> dict:
     return merged(args, settings(ws, table, name), keys)
 
 
-def print_json(data) -> None:
-    """One JSON object on stdout; NaN is never printed (it is not JSON)."""
-    print(json.dumps(data, indent=2, allow_nan=False))
+def print_json(data, *, readable: bool = False) -> None:
+    """One JSON object on stdout; NaN is never printed (it is not JSON).
+
+    ``readable``: letters beyond ASCII as they are ("·", "ø"), not as \\u escapes; the
+    controls JSON leaves raw there (DEL, C1 such as U+009B, a terminal's CSI, and the
+    line and paragraph separators) are escaped all the same, so no name from a file can
+    reach a terminal as a control.
+    """
+    text = json.dumps(data, indent=2, allow_nan=False, ensure_ascii=not readable)
+    print(_RAW_CONTROLS.sub(lambda m: f"\\u{ord(m.group()):04x}", text))
+
+
+#: What json.dumps(ensure_ascii=False) leaves raw that a terminal may act on.
+_RAW_CONTROLS = re.compile("[\x7f-\x9f\u2028\u2029]")
 
 
 def number(text: str) -> float:

@@ -14,11 +14,11 @@ are written as a comment block after the worksheet, and returned by
 ``--json``.
 """
 
-import json
 import os
 from pathlib import Path
 
 from tr10tui.cli.commands import BY_NAME
+from tr10tui.cli.commands._common import print_json
 from tr10tui.errors import InputError, WorksheetFileError
 from tr10tui.files import write_text_atomic
 from tr10tui.openrocket import design_to_worksheets, read_ork
@@ -129,8 +129,7 @@ def run(args) -> int:
     for target, text in zip(targets, texts, strict=True):
         _write(target, text)
     if args.json:
-        print(json.dumps([summary(w, t) for w, t in zip(imported, targets, strict=True)], indent=2,
-                         ensure_ascii=False))
+        print_json([summary(w, t) for w, t in zip(imported, targets, strict=True)], readable=True)
         return 0
     for w, target in zip(imported, targets, strict=True):
         rocket = w.data["rocket"]

@@ -8,12 +8,11 @@ every file), filtered by ``--class``, ``--diameter`` and ``--maker``.
 ``--json`` prints a list of objects for programs.
 """
 
-import json
 
 from tr10tui.catalog.motors import Motor, all_motors
 from tr10tui.catalog.no_longer_made import no_longer_made
 from tr10tui.cli.commands import BY_NAME
-from tr10tui.cli.commands._common import number
+from tr10tui.cli.commands._common import number, print_json
 from tr10tui.cli.output import prose
 from tr10tui.textsafe import visible
 from tr10tui.units import G_PER_OZ, OZF_PER_N
@@ -61,7 +60,7 @@ def run(args) -> int:
     gone = no_longer_made(_filtered_report(args))
     if args.json:
         records = [library_record(m) for m in motors] + [gone_record(m, d) for m, d in gone]
-        print(json.dumps(records, indent=2, ensure_ascii=False))
+        print_json(records, readable=True)
     else:
         print(format_library_table(motors, gone))
     return 0
@@ -112,7 +111,7 @@ def _run_report(args) -> int:
     """``--report``: the report's catalogue, as this command listed it before the library."""
     motors = _filtered_report(args)
     if args.json:
-        print(json.dumps([motor_record(m) for m in motors], indent=2, ensure_ascii=False))
+        print_json([motor_record(m) for m in motors], readable=True)
     else:
         print(format_table(motors))
     return 0
@@ -292,7 +291,7 @@ def _run_user(args) -> int:
             for path, m in found
         ]
         data = {"folder": str(folder), "motors": records, "errors": errors}
-        print(json.dumps(data, indent=2, ensure_ascii=False))
+        print_json(data, readable=True)
         return 0
     prose(f"Your motor folder: {visible(folder, limit=400)}  (set {ENV_VAR} to use another)")
     if not found:
