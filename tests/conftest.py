@@ -16,7 +16,9 @@ from tests.helpers.paths import DATA, SAMPLE, WORKSHEETS
 # pytest rewrites each test module's asserts as it imports it (about 3 s of CPU per worker
 # for this suite) and keeps the result in __pycache__, as Python keeps any module's
 # bytecode; with PYTHONDONTWRITEBYTECODE set (some machines set it) it would redo that at
-# every run.  A first run in a clone still does it once.
+# every run.  So the test run writes bytecode whatever that says, for every module it
+# imports from here on (the tests, tr10tui, its libraries where their folders are
+# writable), as Python does by default.  A first run in a clone still compiles once.
 sys.dont_write_bytecode = False
 
 _APP_TESTS = Path(__file__).resolve().parent / "app"

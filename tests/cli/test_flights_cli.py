@@ -270,3 +270,35 @@ def test_the_listing_says_when_a_log_cannot_be_read(tmp_path, capsys, b6_flight)
     checks = run_json(capsys, "flights", path, "--units", "ft")["ejection_checks"]
     assert "cannot be read" not in checks[1]["words"]
     assert checks[1]["apogee_ft"] == pytest.approx(b6_flight.apogee()[0], abs=3.0)
+
+
+# --------------------------------------------------------------------------- notes and names
+
+
+def test_a_note_longer_than_the_file_holds_is_refused_and_writes_nothing(tmp_path, capsys):
+    """The file's schema reads a flight's note of at most 2,000 characters: a longer one is
+    refused when it is added, not saved for the next read to refuse."""
+    path = worksheet(tmp_path)
+    before = path.read_bytes()
+    err = run_error(capsys, "flights", path, "--add-tracking", "single", "--distance", "500",
+                    "--elevation", "45", "--note", "n" * 2001)
+    assert "note is longer than 2,000 characters (it has 2,001)" in err
+    assert path.read_bytes() == before
+
+
+def test_a_recorded_note_and_log_path_are_listed_with_their_controls_visible(tmp_path, capsys):
+    note = "calm \x1b[31mred\x9b2J"
+    path = write_worksheet(tmp_path, tube="BT-20", empty=1.0, stages=(("B6-4", 1, None),),
+                           extra=f'\n[[flights]]\napogee_ft = 300.0\nnote = "{note}"\n'
+                           .replace("\x1b", "\\u001b").replace("\x9b", "\\u009b"))
+    assert main(["flights", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and "\x9b" not in out
+    assert "calm \\x1b[31mred" in out
+
+
+def test_a_log_path_with_a_c1_control_is_refused(tmp_path, capsys):
+    path = write_worksheet(tmp_path, tube="BT-20", empty=1.0, stages=(("B6-4", 1, None),),
+                           extra='\n[[flights]]\napogee_ft = 300.0\nlog = "a\\u009bb.csv"\n')
+    err = run_error(capsys, "flights", path)
+    assert "flights[1].log" in err and "no control characters" in err

@@ -166,3 +166,21 @@ def test_direct_init_refuses_a_class_it_would_get_wrong():
     for cls in (Factory, Mutable):
         with pytest.raises(TypeError):
             direct_init(cls)
+
+
+def test_a_writer_that_fails_fails_every_read_not_only_the_first():
+    """Steps whose words fail to be written are never read back as a shorter list."""
+    sol = solve(load(SAMPLE))
+    written = list(sol.steps)
+
+    def failing():
+        yield written[0]
+        raise ValueError("a step's words could not be written")
+
+    sol.defer_steps(failing())
+    for _ in range(2):
+        with pytest.raises(ValueError, match="could not be written"):
+            sol.steps  # noqa: B018
+    assert sol.step("1") is written[0]  # written before the failure
+    with pytest.raises(ValueError, match="could not be written"):
+        sol.step("2")

@@ -148,8 +148,8 @@ class WorkbookApp(App[int]):
         resume_collection()
 
     def on_mount(self) -> None:
-        # The user's motor folder is scanned after the first frame (the work area's
-        # scan_motor_folder), and a bad file in it is said then.
+        # The user's motor folder is scanned once the whole work area is on screen (the
+        # work area's _started), and a bad file in it is said then.
         self._show_title()
 
     # ------------------------------------------------------------------ the worksheet

@@ -159,9 +159,9 @@ def cursor_stops(chart):
 
 
 def cursor_text(chart, x: float) -> Text:
-    """Every curve of ``chart`` read at ``x``, in its colour, on one line, as a student reads
-    the paper chart with a ruler: ``"at thrusting β_t 3.0 oz/in², S_B [ft]: W_I 0.5 → 98.2 ·
-    0.75 → 61.9 …"``; a curve that does not reach ``x`` reads "—"."""
+    """Every curve of ``chart`` read at ``x``, in its colour, on one line, as a student
+    reads the paper chart with a ruler: ``"cursor at thrusting β_t 3.0 oz/in², S_B [ft]:
+    W_I 0.5 → 98.2 · 0.75 → 61.9 …"``; a curve that does not reach ``x`` reads "—"."""
     stops = cursor_stops(chart)
     name, _, unit = chart.x_label.partition(" [")
     value = tick_label(x, list(stops[:2]) if len(stops) > 1 else [x])
@@ -171,6 +171,6 @@ def cursor_text(chart, x: float) -> Text:
         y = value_at(style.curve, x)
         line.append(" · " if k else " ")
         read = ("—" if y is None or not math.isfinite(y)
-                else f"{y:,.0f}" if abs(y) >= 1000 else f"{y:.3g}")
+                else f"{y:,.0f}" if abs(y) >= 999.5 else f"{y:.3g}")  # never "1e+03"
         line.append(f"{style.name} → {read}", style=hex_color(style.color))
     return line

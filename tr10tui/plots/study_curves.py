@@ -36,7 +36,14 @@ from tr10tui.plots.style import (
     hex_color,
     thin,
 )
-from tr10tui.plots.ticks import FRAME_ROWS, label_rows, nice_ticks, set_ticks, tick_label
+from tr10tui.plots.ticks import (
+    FRAME_COLUMNS,
+    FRAME_ROWS,
+    label_rows,
+    nice_ticks,
+    set_ticks,
+    tick_label,
+)
 
 __all__ = [
     "CURSOR",
@@ -59,8 +66,6 @@ __all__ = [
 CURSOR = PALETTE[3]
 #: The colours of a chart's line curves, in order (then the rest of the palette).
 _LINE_COLORS = (CURVE, SECOND, *(c for c in PALETTE if c not in (CURVE, SECOND, CURSOR)))
-#: Columns of a plot that are not its data area (y tick labels, frame); its rows: FRAME_ROWS.
-_FRAME_COLUMNS = 8
 #: Cursor steps between two round ticks (the cursor stops on round values).
 _STEPS_PER_TICK = 5
 #: Ticks an axis is cut into when the cursor's step is chosen.
@@ -223,7 +228,7 @@ def draw_study_chart(plt, chart: StudyChart, *, width: int, height: int,
     if chart.x_names is not None:
         set_ticks(plt, y_range, height)
         every = max(1, math.ceil(len(chart.x_names) * _NAME_COLUMNS
-                                 / max(width - _FRAME_COLUMNS, _NAME_COLUMNS)))
+                                 / max(width - FRAME_COLUMNS, _NAME_COLUMNS)))
         shown = list(range(0, len(chart.x_names), every))
         plt.xticks(shown, [chart.x_names[i] for i in shown])
     else:

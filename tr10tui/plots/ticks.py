@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["FRAME_ROWS", "label_rows", "nice_ticks", "set_ticks", "tick_label"]
+__all__ = ["FRAME_COLUMNS", "FRAME_ROWS", "label_rows", "nice_ticks", "set_ticks", "tick_label"]
 
 #: Rows of a plot that are not its data area: title, frame (2), x ticks, x labels.
 FRAME_ROWS = 5
 #: Columns of a plot that are not its data area (y tick labels and the frame), and
 #: the least room one x tick label needs.
-_FRAME_COLUMNS = 8
+FRAME_COLUMNS = 8
 _X_TICK_COLUMNS = 9
 #: Ten-fold steps tried below the span's own decade (a finer one would never fit).
 _DECADES = 4
@@ -76,7 +76,7 @@ def set_ticks(plt, y_range, height: int, width: int | None = None, x_range=None)
     ticks = nice_ticks(y_range[0], y_range[1], max(2, rows // 3 + 1))
     plt.yticks(ticks, [tick_label(t, ticks) for t in ticks])
     if width is not None and x_range is not None:
-        most = max(2, (width - _FRAME_COLUMNS) // _X_TICK_COLUMNS + 1)
+        most = max(2, (width - FRAME_COLUMNS) // _X_TICK_COLUMNS + 1)
         xt = nice_ticks(x_range[0], x_range[1], most)
         plt.xticks(xt, [tick_label(t, xt) for t in xt])
 

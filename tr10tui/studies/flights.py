@@ -41,15 +41,16 @@ import os
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath, PureWindowsPath
 
+from tr10tui.catalog.motor_limits import MAX_PATH_CHARS
 from tr10tui.errors import InputError
 from tr10tui.flightlog.events import analyse_flight
 from tr10tui.flightlog.formats import read_flight_log
 from tr10tui.flightlog.tracking import single_station, two_station_azimuth, two_station_in_line
 from tr10tui.studies.checks import check_number
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
-from tr10tui.worksheet.schema import read_flights
+from tr10tui.worksheet.schema import MAX_NOTE_CHARS, read_flights
 
-__all__ = ["FLIGHT_FIELDS", "FLIGHT_KEYS", "TRACKING_KEYS", "FlightRecord",
+__all__ = ["FLIGHT_FIELDS", "FLIGHT_KEYS", "TRACKING_KEYS", "TRACKING_WORDS", "FlightRecord",
            "Tracking", "flight_from_log", "flight_from_tracking", "flights_from_table",
            "flights_to_table", "log_path", "relative_log"]
 
@@ -87,13 +88,13 @@ _REDUCE = {"single": single_station, "azimuth": two_station_azimuth,
 _TRACKING_FIELDS = frozenset(k for keys in TRACKING_KEYS.values() for k in keys)
 #: A tracked flight's apogee_ft may differ from its angles' reduction by this [ft].
 TRACKING_AGREEMENT_FT = 0.5
-#: Longest log path a flight keeps [characters].
-MAX_LOG_PATH = 1000
+#: Longest log path a flight keeps [characters]: the worksheet file's limit for a path.
+MAX_LOG_PATH = MAX_PATH_CHARS
 
 
-#: The tracking methods in words, as a refusal names them.
-_METHOD_WORDS = {"single": "one station (elevation only)", "azimuth": "two stations (azimuth)",
-                 "in-line": "two stations in line"}
+#: The tracking methods in words, as the app's menu and a refusal name them.
+TRACKING_WORDS = {"single": "one station (elevation)", "azimuth": "two stations (azimuth)",
+                  "in-line": "two stations in line"}
 
 
 @dataclass(frozen=True)
@@ -112,7 +113,7 @@ class Tracking:
             An angle or length the reduction refuses, in its words, or readings
             whose altitude overflows (no finite number).
         """
-        method = _METHOD_WORDS[self.method]
+        method = TRACKING_WORDS[self.method]
         try:
             result = _REDUCE[self.method](*(value for _, value in self.readings))
         except ValueError as err:
@@ -135,6 +136,11 @@ class FlightRecord:
     log: str | None = None  #: the log, relative to the worksheet's folder
     tracking: Tracking | None = None
 
+    def __post_init__(self):
+        if len(self.note) > MAX_NOTE_CHARS:  # what the worksheet file would refuse to read
+            raise InputError(f"a flight's note is longer than {MAX_NOTE_CHARS:,} characters "
+                             f"(it has {len(self.note):,})", "note")
+
     @property
     def source(self) -> str:
         """Where the numbers came from, in words."""
@@ -147,9 +153,10 @@ class FlightRecord:
 
 def _check_log_text(text: str, where: str) -> str:
     """A log path as a flight may keep it: relative, inside the folder, no ``..``."""
-    if not text.strip() or len(text) > MAX_LOG_PATH or any(ord(c) < 32 for c in text):
+    if not text.strip() or len(text) > MAX_LOG_PATH or any(ord(c) < 32 or 0x7F <= ord(c) <= 0x9F
+                                                           for c in text):
         raise InputError(f"{where}: a log must be a file name relative to the worksheet's folder "
-                         f"(at most {MAX_LOG_PATH} characters, no control characters)", where)
+                         f"(at most {MAX_LOG_PATH:,} characters, no control characters)", where)
     for pure in (PurePosixPath(text), PureWindowsPath(text)):
         if pure.is_absolute() or pure.drive or pure.root or ".." in pure.parts:
             raise InputError(f"{where}: {text!r} reaches outside the worksheet's folder: a log "

@@ -351,6 +351,27 @@ class FlierCheck:
                 "value": self.value, "limit": self.limit}
 
 
+def _write(state: dict, until: str | None = None):
+    """Write the deferred steps into ``state["_steps"]``: all, or up to step ``until``
+    (that step returned).  A writer that fails fails every later read the same way,
+    rather than leaving a short list of steps that reads as complete."""
+    writer = state["_writer"]
+    if writer is None:
+        return None
+    if isinstance(writer, BaseException):
+        raise writer
+    try:
+        for step in writer:
+            state["_steps"].append(step)
+            if step.number == until:
+                return step
+    except Exception as err:
+        state["_writer"] = err
+        raise
+    state["_writer"] = None
+    return None
+
+
 class _StepsSlot:
     """:attr:`Solution.steps`: the list of steps, written out when first read.
 
@@ -365,11 +386,8 @@ class _StepsSlot:
     def __get__(self, sol, owner=None):
         if sol is None:  # the class's: no default (dataclasses read this as a required field)
             raise AttributeError("steps")
-        state = sol.__dict__
-        if state["_writer"] is not None:
-            state["_steps"].extend(state["_writer"])
-            state["_writer"] = None
-        return state["_steps"]
+        _write(sol.__dict__)
+        return sol.__dict__["_steps"]
 
     def __set__(self, sol, steps) -> None:
         sol.__dict__["_steps"] = steps
@@ -405,15 +423,11 @@ class Solution:
     def step(self, number: str) -> Step:
         """Step ``number`` ("1" … "8", "4.2"), written out with the steps before it only."""
         state = self.__dict__
-        steps, writer = state["_steps"], state["_writer"]
-        found = next((s for s in steps if s.number == number), None)
-        if found is None and writer is not None:
-            for s in writer:
-                steps.append(s)
-                if s.number == number:
-                    return s
-            state["_writer"] = None
-        return found if found is not None else next(s for s in steps if s.number == number)
+        found = next((s for s in state["_steps"] if s.number == number), None)
+        if found is None:
+            found = _write(state, until=number)
+        return found if found is not None else next(s for s in state["_steps"]
+                                                    if s.number == number)
 
     def defer_steps(self, writer) -> None:
         """Let ``writer`` (an iterator of the steps, in order) write the steps when read."""

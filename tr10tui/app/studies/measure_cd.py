@@ -31,6 +31,7 @@ from tr10tui.plots.style import GUIDE, OWN, POINT, POINT_MARKER, hex_color
 from tr10tui.studies.checks import require_single_stage
 from tr10tui.studies.flights import (
     TRACKING_KEYS,
+    TRACKING_WORDS,
     FlightRecord,
     flight_from_log,
     flight_from_tracking,
@@ -40,6 +41,7 @@ from tr10tui.studies.flights import (
 )
 from tr10tui.studies.measure_cd import WHAT, cd_curves, cd_grid, measure_cd
 from tr10tui.studies.tables import cell
+from tr10tui.worksheet.schema import MAX_NOTE_CHARS
 
 __all__ = ["MeasureCdScreen", "flight_source"]
 
@@ -47,9 +49,6 @@ __all__ = ["MeasureCdScreen", "flight_source"]
 _FIELDS = ("flight-apogee", "flight-time", "flight-temperature", "flight-note")
 #: The prediction the logs' traces are fitted by (the real curve through the atmosphere).
 TRACE_METHOD = "numerical"
-#: The tracking methods in words, as the form offers them (:data:`TRACKING_KEYS`' keys).
-TRACKING_WORDS = {"single": "one station (elevation)", "azimuth": "two stations (azimuth)",
-                  "in-line": "two stations in line"}
 #: Each tracking reading typed in the form: (input, label, name in words, unit, top of range).
 #: same_side is the in-line form's choice (#track-side), not a number.
 TRACKING_INPUTS = {
@@ -136,7 +135,7 @@ class MeasureCdScreen(StudyScreen):
             yield field("launch temperature [°F]",
                         _blank_ok(number_input("flight-temperature", placeholder=site)))
             yield field("note", Input(placeholder="wind, tracking …", id="flight-note",
-                                      compact=True))
+                                      compact=True, max_length=MAX_NOTE_CHARS))
             yield Button("Add flight", id="add-flight", compact=True)
             yield Horizontal(Static("altimeter log", classes="label"),
                              Input(placeholder="file in the worksheet's folder", id="flight-log",

@@ -65,7 +65,8 @@ class TubeSelect(StyledWhenMounted, Select):
     """The catalogue's body tubes; blank means "I type the diameter"."""
 
     def __init__(self, value: str | None, **kwargs):
-        super().__init__(tube_options(value), value=value if value else Select.NULL, allow_blank=True,
+        super().__init__(tube_options(value), value=value if value else Select.NULL,
+                         allow_blank=True,
                          prompt="(typed diameter)", compact=True, **kwargs)
         self.path = "rocket.body_tube"
 
@@ -193,7 +194,8 @@ class MotorSelect(StyledWhenMounted, Select):
     """A stage's motor: shows the motor, and opens the motor picker (Enter, a click).
 
     Its options are the report's designations, the user's motor files (once the folder is
-    scanned, after the first frame) and the value shown (the picker's list is made when it opens: the library's index is read then).
+    scanned, after the first frame) and the value shown (the picker's list is made when it
+    opens: the library's index is read then).
     """
 
     def __init__(self, k: int, value: str | None, **kwargs):

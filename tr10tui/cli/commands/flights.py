@@ -26,6 +26,7 @@ from tr10tui.studies.flights import (
 )
 from tr10tui.studies.measured import MeasuredFlight, check_flights, ejection_check
 from tr10tui.studies.tables import cell
+from tr10tui.textsafe import visible
 from tr10tui.worksheet import load, save
 from tr10tui.worksheet.verdict import NEAR_APOGEE_S
 
@@ -156,10 +157,10 @@ def run(args) -> int:
     if args.json:
         print_json({"added": flights_to_table([record])[0], "flights": len(flights)})
         return 0
-    prose(f"{path}: flight {len(flights)} added from {record.source}: apogee "
+    prose(f"{visible(path)}: flight {len(flights)} added from {visible(record.source)}: apogee "
           f"{cell(record.apogee_ft, 1, 'ft')}, time to apogee {cell(record.time_s, 2, 's')}")
     for line in said:
-        prose(f"  {line}")
+        prose(f"  {visible(line, limit=None)}")
     return 0
 
 
@@ -170,16 +171,16 @@ def _list(path, flights, as_json: bool, units=None) -> int:
                     "ejection_checks": [c.to_json() for c in checks]})
         return 0
     if not flights:
-        prose(f"{path}: no flights recorded (add one with --add LOG or --add-tracking)")
+        prose(f"{visible(path)}: no flights recorded (add one with --add LOG or --add-tracking)")
         return 0
-    prose(f"{path}: {len(flights)} flight(s)")
+    prose(f"{visible(path)}: {len(flights)} flight(s)")
     print(f"  {'#':>2}  {'apogee':>10}  {'to apogee':>9}  {'ejection':>8}  {'temp':>7}  source")
     for k, f in enumerate(flights, start=1):
         print(f"  {k:>2}  {cell(f.apogee_ft, 1, 'ft'):>10}  {cell(f.time_s, 2, 's'):>9}  "
               f"{cell(f.ejection_time_s, 2, 's'):>8}  {cell(f.temperature_f, 0, '°F'):>7}  "
-              f"{f.source}" + (f"  ({f.note})" if f.note else ""))
+              f"{visible(f.source)}" + (f"  ({visible(f.note)})" if f.note else ""))
     print(f"  the delay against the measurement (near: within {NEAR_APOGEE_S:g} s of the "
           "measured apogee):")
     for check in checks:
-        print(f"  {check.words}")
+        print(f"  {visible(check.words, limit=None)}")
     return 0
