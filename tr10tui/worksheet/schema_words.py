@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import msgspec
 from msgspec import inspect as mi
 
-__all__ = ["NO_DEFAULT", "Problem", "SchemaError", "child", "convert", "type_info"]
+__all__ = ["NO_DEFAULT", "Problem", "SchemaError", "child", "convert", "type_info", "value_at"]
 
 #: What :func:`child` gives as the default of a key that has none.
 NO_DEFAULT = object()
@@ -104,11 +104,11 @@ def _explain(text: str, raw, kind, base: tuple, missing: dict) -> Problem:
         cls = getattr(info, "cls", None)
         words = missing.get((_declaring(cls, m["key"]), m["key"]), f"the key {m['key']} is missing")
         return Problem(path, words)
-    if (m := _TOO_LONG.fullmatch(what)) and isinstance(value := _value_at(raw, rel), str):
+    if (m := _TOO_LONG.fullmatch(what)) and isinstance(value := value_at(raw, rel), str):
         return Problem(path, f"is longer than {int(m['limit']):,} characters "
                              f"(it has {len(value):,})")
     if _TYPE.match(what) and info is not None:
-        return Problem(path, f"must be {_words(info, path)}, not {_shown(_value_at(raw, rel))}")
+        return Problem(path, f"must be {_words(info, path)}, not {_shown(value_at(raw, rel))}")
     return Problem(path, what)  # a __post_init__'s own words
 
 
@@ -204,13 +204,14 @@ def _words(info, path: tuple) -> str:
     return " or ".join(dict.fromkeys(words))
 
 
-def _value_at(raw, rel: tuple):
+def value_at(raw, path: tuple, missing=None):
+    """What plain data ``raw`` holds at key ``path`` (0-based indices), or ``missing``."""
     value = raw
-    for part in rel:
+    for part in path:
         try:
             value = value[part]
         except (KeyError, IndexError, TypeError):
-            return None
+            return missing
     return value
 
 

@@ -31,6 +31,7 @@ import re
 import tomllib
 
 from tr10tui.worksheet import schema, toml_text
+from tr10tui.worksheet.schema_words import value_at
 
 __all__ = ["field_line", "file_problems", "in_file", "key_path", "problems_text"]
 
@@ -77,16 +78,6 @@ def _value_of(ws, path: tuple):
     return _MISSING
 
 
-def _raw_at(raw, path: tuple):
-    value = raw
-    for part in path:
-        try:
-            value = value[part]
-        except (KeyError, IndexError, TypeError):
-            return _MISSING
-    return value
-
-
 def _same(a, b) -> bool:
     """The same value: equal numbers (1 and 1.0 alike; NaN and NaN), or equal other values."""
     numbers = [isinstance(x, (int, float)) and not isinstance(x, bool) for x in (a, b)]
@@ -120,9 +111,10 @@ class _Source:
                 self.text = None
                 return None
             self._lines = toml_text.key_lines(self.text)
-        if path[0] == "stage" and len(_raw_at(self._raw, ("stage",)) or ()) != len(self.ws.stages):
+        stage_tables = value_at(self._raw, ("stage",), ())
+        if path[0] == "stage" and len(stage_tables or ()) != len(self.ws.stages):
             return None  # stages added or removed since: indices no longer match the text
-        read = _raw_at(self._raw, path)
+        read = value_at(self._raw, path, _MISSING)
         if read is _MISSING:  # left out: the schema's default, and the table's line
             default = schema.default_at(path)
             expected = None if default is schema.NO_DEFAULT else default
