@@ -310,6 +310,7 @@ async def test_menu_cancel():
     assert app.result is None
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_screens_open_over_the_main_workbook():
     from tr10tui.app import make_app
 

@@ -55,6 +55,7 @@ def sample():
     return solve(load(SAMPLE))
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_every_figure_opens_with_its_reading(sample):
     """n steps through all 22 figures; the sample problem's own ones carry its reading."""
     app = Host(FigureScreen(sample, "1"))

@@ -181,6 +181,7 @@ def test_run_app_reports_a_file_it_cannot_read_on_stderr(tmp_path, capsys):
     assert "Traceback" not in capsys.readouterr().err
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_the_command_palette_opens_an_example_as_a_new_worksheet():
     from textual.command import CommandList
 
