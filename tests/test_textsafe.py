@@ -12,7 +12,7 @@ import time
 from html.parser import HTMLParser
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from markdown_it import MarkdownIt
 
@@ -96,6 +96,7 @@ def _rendered(markdown: str) -> _Tags:
 
 @settings(max_examples=200, deadline=None)
 @given(TEXT)
+@example("    0")  # four spaces start an indented code block
 def test_markdown_escape_renders_as_the_text_itself(text):
     shown = visible(text)
     parsed = _rendered(markdown_escape(text))

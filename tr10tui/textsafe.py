@@ -101,9 +101,10 @@ def markdown_escape(text, limit: int | None = DEFAULT_LIMIT) -> str:
 
     The result shows as the text itself in any CommonMark renderer: no
     emphasis, link, heading, list, table cell break (``|``), HTML tag or
-    entity can come out of it.
+    entity can come out of it, nor an indented code block: the leading spaces, which a
+    paragraph would trim anyway, are left out (four of them start a code block).
     """
-    shown = visible(text, limit)
+    shown = visible(text, limit).lstrip(" ")
     return "".join(f"\\{ch}" if ch in _MARKDOWN_SPECIAL else ch for ch in shown)
 
 

@@ -9,10 +9,11 @@ reference is ``tests/oracle.py`` (adaptive RK4 with Richardson extrapolation,
 
 import math
 import os
+import sys
 
 import numpy as np
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 import tr10tui.physics as phys
@@ -43,10 +44,14 @@ speeds = st.one_of(st.just(0.0), log_uniform(1e-3, 5000.0))  # ft/s
 
 
 def assert_close(got, want, scale=0.0, rtol=RTOL, what=""):
-    """|got − want| ≤ rtol·max(|want|, scale); ``scale`` guards quantities passing through 0."""
+    """|got − want| ≤ rtol·max(|want|, scale); ``scale`` guards quantities passing through 0.
+
+    Never below the smallest normal float: two subnormal results (a fall of 1e-162 s from
+    rest drops 8e-323 ft) differ in their last bits by more than a relative 1e-6 allows.
+    """
     got = float(got)
     assert math.isfinite(got), f"{what}: {got} is not finite"
-    bound = rtol * max(abs(want), scale)
+    bound = max(rtol * max(abs(want), scale), sys.float_info.min)
     assert abs(got - want) <= bound, f"{what}: got {got!r}, oracle {want!r} (allowed {bound:.3g})"
 
 
@@ -248,6 +253,7 @@ def test_coast_state_before_apogee(beta, v, fraction):
 
 @FAST
 @given(betas, speeds, floats(0.0, 30.0))
+@example(math.inf, 0.0, 2.267474084504565e-162)  # a subnormal drop
 def test_coast_state_after_apogee(beta, v, past):
     """After apogee the rocket falls against drag: drop (β0c/g)·ln cosh(g·τ/√β0c)."""
     s_c, t_c = oracle.coast_to_apogee(beta, v)
