@@ -1,9 +1,9 @@
 """The core imports no UI: textual and rich stay out of sys.modules.
 
-Each package is imported in a fresh interpreter (a subprocess), so that nothing
-another test imported can hide or cause a leak: first the package alone, then
-every submodule in it, naming the first one that pulls a UI package in (the
-package itself when it does).  Extend
+The packages are imported in a fresh interpreter (a subprocess), so that nothing
+another test imported can hide or cause a leak: each package alone, then every
+submodule in it, naming the first one that pulls a UI package in (the package
+itself when it does).  Extend
 CORE_MODULES as the headless packages grow.
 """
 
@@ -33,50 +33,51 @@ UI_PACKAGES = ("textual", "rich")
 ALLOWED = {"tr10tui.plots": ("rich",)}
 REPO = ROOT
 
-# argv: the package, "all" or "package", then the UI package names.
+# argv: the UI packages, then for each package: its name and the UI packages it may load
+# (comma-separated, "-" for none).  Each package, then each of its submodules, is imported
+# in turn; the first import after which a UI package is loaded is named (packages import
+# downward only, so a leak is seen first right after the module that pulls it in).
 PROBE = """
 import importlib, json, pkgutil, sys
-name, scope, ui = sys.argv[1], sys.argv[2], set(sys.argv[3:])
+ui, pairs = set(sys.argv[1].split(",")), sys.argv[2:]
 
-def leaks():
-    return sorted(m for m in sys.modules if m.split(".")[0] in ui)
+def leaks(allowed):
+    return sorted(m for m in sys.modules if m.split(".")[0] in ui - allowed)
 
 found = {}
-package = importlib.import_module(name)
-if leaks():
-    found[name] = leaks()
-if scope == "all" and not found:
+for name, allow in zip(pairs[::2], pairs[1::2]):
+    allowed = set() if allow == "-" else set(allow.split(","))
+    package = importlib.import_module(name)
+    if leaks(allowed):
+        found[name] = leaks(allowed)
+        break
     for info in pkgutil.walk_packages(getattr(package, "__path__", []), name + "."):
         importlib.import_module(info.name)
-        if leaks():
-            found[info.name] = leaks()
+        if leaks(allowed):
+            found[info.name] = leaks(allowed)
             break
+    if found:
+        break
 print(json.dumps(found))
 """
 
 
-def _exists(module):
-    try:
-        return importlib.util.find_spec(module) is not None
-    except ModuleNotFoundError:  # a parent package is missing
-        return False
-
-
-def _probe(module, scope):
-    if not _exists(module):
-        pytest.skip(f"{module} does not exist yet")
+def test_importing_each_package_and_every_submodule_loads_no_ui():
+    """One fresh interpreter (a subprocess), so nothing another test imported can hide or
+    cause a leak: each package alone first (named when it leaks), then its submodules.
+    The packages whose own UI package is allowed (the plots' rich) come last, so that
+    what they load is not blamed on a package after them."""
+    present = [m for m in CORE_MODULES if importlib.util.find_spec(m) is not None]
+    order = sorted(present, key=lambda m: m in ALLOWED)
+    args = []
+    for module in order:
+        args += [module, ",".join(ALLOWED.get(module, ())) or "-"]
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO), env.get("PYTHONPATH")]))
-    ui = [p for p in UI_PACKAGES if p not in ALLOWED.get(module, ())]
-    done = subprocess.run([sys.executable, "-c", PROBE, module, scope, *ui],
+    done = subprocess.run([sys.executable, "-c", PROBE, ",".join(UI_PACKAGES), *args],
                           capture_output=True, text=True, env=env, cwd=REPO, timeout=120)
     assert done.returncode == 0, done.stderr
-    return json.loads(done.stdout.strip().splitlines()[-1])
-
-
-@pytest.mark.parametrize("module", CORE_MODULES)
-def test_importing_the_package_and_every_submodule_loads_no_ui(module):
-    """The package alone first (named when it leaks), then each submodule in turn."""
-    found = _probe(module, "all")
+    found = json.loads(done.stdout.strip().splitlines()[-1])
     for culprit, ui in found.items():
         pytest.fail(f"importing {culprit} loads {', '.join(ui[:5])}")
+    assert len(present) == len(CORE_MODULES)  # every package listed exists
