@@ -9,6 +9,7 @@ screen shows no NaN or infinity, and what was typed is still in its field.
 
 import random
 
+import pytest
 from textual.widgets import Input
 
 from tests.helpers.app import key_event, running, settle, summary, type_into
@@ -123,6 +124,7 @@ async def test_practice_mode_keeps_the_answers_off_the_figures_and_the_profile()
         assert len(app.screen_stack) == 1  # refused in words, not opened
 
 
+@pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
 async def test_a_dialog_dismissed_twice_leaves_the_workbook_in_front():
     # Two events handled by one dialog (two Enters on the experiments menu's list, say)
     # dismiss it twice; Textual's dismiss pops whatever is in front, so the second one

@@ -1,5 +1,6 @@
 """Pictures of the workbook (pytest-textual-snapshot): review an SVG before accepting it."""
 
+import pytest
 from textual.widgets import Input
 
 from tests.helpers.app import WORKSHEETS, key_event, settle, until
@@ -51,6 +52,7 @@ def test_main_screen_scrolled_to_the_delay_check(snap_compare):
                         run_before=scroll)
 
 
+@pytest.mark.slow  # CI runs it (pytest -m slow); the layouts' snapshots run by default
 def test_a_worksheet_with_errors(snap_compare):
     """Bad values marked beside their fields; the steps that need them say why."""
     ws = sample_problem()
@@ -60,6 +62,7 @@ def test_a_worksheet_with_errors(snap_compare):
     assert snap_compare(make_app(worksheet=ws), terminal_size=(100, 40), run_before=_steady)
 
 
+@pytest.mark.slow  # CI runs it (pytest -m slow); the layouts' snapshots run by default
 def test_practice_mode(snap_compare):
     """Blank answer fields in place of the results; the summary gives nothing away."""
 
