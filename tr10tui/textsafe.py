@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import html
 
-__all__ = ["DEFAULT_LIMIT", "html_escape", "markdown_escape", "visible"]
+__all__ = ["DEFAULT_LIMIT", "html_escape", "is_control", "markdown_escape", "visible"]
 
 #: Most characters :func:`visible` keeps by default [characters].
 DEFAULT_LIMIT = 200
@@ -46,10 +46,16 @@ _FORMAT_CONTROLS = frozenset(
 _MARKDOWN_SPECIAL = frozenset("\\`*_{}[]<>()#+-.!|~&\"'$%,/:;=?@^")
 
 
+def is_control(ch: str) -> bool:
+    """True for a C0 control, DEL or a C1 control (U+0000-U+001F, U+007F-U+009F)."""
+    code = ord(ch)
+    return code < 0x20 or 0x7F <= code <= 0x9F
+
+
 def _shown(ch: str) -> str:
     """One character as :func:`visible` shows it."""
     code = ord(ch)
-    if code < 0x20 or 0x7F <= code <= 0x9F:
+    if is_control(ch):
         return _NAMED.get(ch) or f"\\x{code:02x}"
     if code in _FORMAT_CONTROLS or 0xD800 <= code <= 0xDFFF:
         return f"\\u{code:04x}"

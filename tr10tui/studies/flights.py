@@ -48,6 +48,7 @@ from tr10tui.flightlog.formats import read_flight_log
 from tr10tui.flightlog.tracking import single_station, two_station_azimuth, two_station_in_line
 from tr10tui.studies.checks import check_number
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
+from tr10tui.textsafe import is_control
 from tr10tui.worksheet.schema import MAX_NOTE_CHARS, read_flights
 
 __all__ = ["FLIGHT_FIELDS", "FLIGHT_KEYS", "TRACKING_KEYS", "TRACKING_WORDS", "FlightRecord",
@@ -88,8 +89,6 @@ _REDUCE = {"single": single_station, "azimuth": two_station_azimuth,
 _TRACKING_FIELDS = frozenset(k for keys in TRACKING_KEYS.values() for k in keys)
 #: A tracked flight's apogee_ft may differ from its angles' reduction by this [ft].
 TRACKING_AGREEMENT_FT = 0.5
-#: Longest log path a flight keeps [characters]: the worksheet file's limit for a path.
-MAX_LOG_PATH = MAX_PATH_CHARS
 
 
 #: The tracking methods in words, as the app's menu and a refusal name them.
@@ -153,10 +152,9 @@ class FlightRecord:
 
 def _check_log_text(text: str, where: str) -> str:
     """A log path as a flight may keep it: relative, inside the folder, no ``..``."""
-    if not text.strip() or len(text) > MAX_LOG_PATH or any(ord(c) < 32 or 0x7F <= ord(c) <= 0x9F
-                                                           for c in text):
+    if not text.strip() or len(text) > MAX_PATH_CHARS or any(map(is_control, text)):
         raise InputError(f"{where}: a log must be a file name relative to the worksheet's folder "
-                         f"(at most {MAX_LOG_PATH:,} characters, no control characters)", where)
+                         f"(at most {MAX_PATH_CHARS:,} characters, no control characters)", where)
     for pure in (PurePosixPath(text), PureWindowsPath(text)):
         if pure.is_absolute() or pure.drive or pure.root or ".." in pure.parts:
             raise InputError(f"{where}: {text!r} reaches outside the worksheet's folder: a log "
