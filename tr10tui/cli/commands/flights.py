@@ -147,9 +147,10 @@ def run(args) -> int:
     else:
         if args.units:
             raise InputError("--units goes with --add LOG")
-        record, found = flight_from_tracking(args.add_tracking, readings, time_s=args.time,
-                                             note=args.note, temperature_f=args.temperature,
-                                             keep_open=args.keep_open_track)
+        with file_errors(path):  # the readings' refusals name the worksheet they were for
+            record, found = flight_from_tracking(args.add_tracking, readings, time_s=args.time,
+                                                 note=args.note, temperature_f=args.temperature,
+                                                 keep_open=args.keep_open_track)
         said = [found.method] + list(found.warnings)
     flights = saved + [record]
     ws.extra["flights"] = flights_to_table(flights)
