@@ -60,13 +60,19 @@ async def test_extreme_values_typed_are_problems_not_crashes():
 
 async def test_a_file_far_outside_a_model_rocket_opens_with_its_problem(tmp_path):
     path = tmp_path / "huge.toml"
-    path.write_text('format = "tr10tui-worksheet"\nversion = 1\ntitle = "Huge"\n'
+    path.write_text('format = "tr10tui-worksheet"\nversion = 1\n'
+                    'title = "Huge\\nline\\u001b[31m"\n'  # a newline and an escape in it
                     'motor_data = "report"\n[rocket]\nbody_tube = "BT-20"\n'
                     'empty_weight_oz = 1.0\ncd = 0.75\n[[stage]]\nmotor = "A8-3"\n'
                     "burn_s = 1e300\n", encoding="utf-8")
     app = make_app(path)
     async with running(app) as pilot:
         assert app.is_running and not app.solution.ok
+        # The title's newline and escape are shown as \n and \x1b (tr10tui.textsafe's
+        # way), in the title bar and its field, never obeyed; showing it is not an edit.
+        shown = "Huge\\nline\\x1b[31m"
+        assert app.sub_title == shown and app.query_one("#title", Input).value == shown
+        assert not app.modified and app.worksheet.title == "Huge\nline\x1b[31m"
         assert "Apogee —" in summary(app)
         _no_nan_on_screen(app)
         for study in ("1", "2"):  # Experiments 1 and 2 on it: words, not a crash

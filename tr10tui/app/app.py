@@ -24,6 +24,7 @@ from tr10tui.app.file_actions import FileActions
 from tr10tui.app.session import Session
 from tr10tui.app.startup import pause_collection, resume_collection
 from tr10tui.app.work_area.screen import WorkAreaScreen
+from tr10tui.textsafe import visible
 from tr10tui.worksheet import Solution
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.model import Worksheet
@@ -158,8 +159,9 @@ class WorkbookApp(App[int]):
         self._show_title()
 
     def _show_title(self) -> None:
-        self.title = self.session.file_label + (" *" if self.modified else "")
-        self.sub_title = self.session.worksheet.title or "untitled"
+        # A file's name and a title may hold control characters: shown visible, never obeyed.
+        self.title = visible(self.session.file_label) + (" *" if self.modified else "")
+        self.sub_title = visible(self.session.worksheet.title) or "untitled"
 
     @on(WorkAreaScreen.Edited)
     def _edited(self) -> None:

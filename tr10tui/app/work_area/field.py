@@ -13,6 +13,7 @@ from textual.reactive import Reactive
 from textual.widgets import Input, Select, Static
 
 from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
+from tr10tui.textsafe import visible
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.schema import MAX_TITLE_CHARS
 
@@ -33,8 +34,11 @@ class FieldInput(StyledWhenMounted, Input):
 
     def __init__(self, path: str, unit: str = "", **kwargs):
         kwargs.setdefault("compact", True)
+        #: (the title as read, as shown): the shown text stands for the title as read.
+        self._title = ("", "")
         if path == "title":  # the longest a worksheet file may hold: typing stops there
             kwargs.setdefault("max_length", MAX_TITLE_CHARS)
+            kwargs["value"] = self._show_title(kwargs.get("value", ""))
         classes = kwargs.pop("classes", "")
         super().__init__(classes=f"field-input {classes}".strip(), select_on_focus=False, **kwargs)
         self.path = path
@@ -42,13 +46,20 @@ class FieldInput(StyledWhenMounted, Input):
 
     def on_input_changed(self, event: Input.Changed) -> None:
         event.stop()
+        typed = self._title[0] if event.value == self._title[1] else event.value
         screen: TypingTarget = self.screen  # type: ignore[assignment]  (only the work area has fields)
-        screen.field_typed(self, event.value)
+        screen.field_typed(self, typed)
 
     def show_text(self, text: str) -> None:
         """Show ``text`` without it counting as typing (a loaded file, a units switch)."""
         with self.prevent(Input.Changed):
-            self.value = text
+            self.value = self._show_title(text) if self.path == "title" else text
+
+    def _show_title(self, title: str) -> str:
+        """A title as the field shows it: its control characters (a newline, an escape)
+        visible, as everywhere a title is shown; the worksheet keeps it as read."""
+        self._title = (title, visible(title, limit=None))
+        return self._title[1]
 
 
 class FieldLabel(StyledWhenMounted, Static):
