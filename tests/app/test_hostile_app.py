@@ -12,7 +12,7 @@ import random
 import pytest
 from textual.widgets import Input
 
-from tests.helpers.app import key_event, running, settle, summary, type_into
+from tests.helpers.app import key_event, running, settle, summary, text, type_into, until
 from tr10tui.app import make_app
 from tr10tui.worksheet import sample_problem
 
@@ -75,10 +75,12 @@ async def test_a_file_far_outside_a_model_rocket_opens_with_its_problem(tmp_path
         assert not app.modified and app.worksheet.title == "Huge\nline\x1b[31m"
         assert "Apogee —" in summary(app)
         _no_nan_on_screen(app)
-        for study in ("1", "2"):  # Experiments 1 and 2 on it: words, not a crash
-            await pilot.press("f9")
-            await pilot.press(study)
+        for study, keys in (("1", ["enter"]), ("2", ["down", "enter"])):
+            # Experiments 1 and 2 on it: words, not a crash, and the title shown visible
+            await pilot.press("f9", *keys)
             assert app.is_running, study
+            await until(pilot, lambda: app.screen.query(".study-title"), "the study screen")
+            assert text(app.screen.query_one(".study-title")).endswith(" — " + shown), study
             await pilot.press("escape")
             await settle(pilot)
             while len(app.screen_stack) > 1:

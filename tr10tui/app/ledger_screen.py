@@ -24,6 +24,7 @@ from textual.worker import Worker, WorkerState
 
 from tr10tui.app.dialogs import Dialog
 from tr10tui.errors import Tr10Error
+from tr10tui.textsafe import visible
 from tr10tui.worksheet import display_units as units
 
 __all__ = ["LedgerScreen", "ledger_rows"]
@@ -96,7 +97,7 @@ class LedgerScreen(Dialog[None]):
     def compose(self):
         title = getattr(self.solution.worksheet, "title", "") or "the rocket"
         with Vertical(classes="dialog -ledger"):
-            yield Static(f"What each TR-10 assumption costs — {title}", classes="dialog-title",
+            yield Static(f"What each TR-10 assumption costs — {visible(title)}", classes="dialog-title",
                          markup=False)
             yield Static("Flying the rocket once for each assumption relaxed…", id="ledger-status",
                          markup=False)

@@ -29,6 +29,7 @@ from tr10tui.plots import PROFILE_QUANTITIES, draw_profile_panel, events_text
 from tr10tui.plots.profile import measured_text
 from tr10tui.plots.style import POINT, hex_color
 from tr10tui.studies.profile import DEFAULT_STEP_S, PROFILE_MODELS, profile_of
+from tr10tui.textsafe import visible
 
 __all__ = ["MODEL_WORDS", "ProfileScreen"]
 
@@ -117,7 +118,8 @@ class ProfileScreen(Modal[None]):
         title = getattr(getattr(self.solution, "worksheet", None), "title", "") or "Flight"
         with Vertical(id="profile-box"):
             with Horizontal(id="profile-head"):
-                yield Static(f"Flight profile  {title}", id="profile-title", classes="figure-title")
+                yield Static(f"Flight profile  {visible(title)}", id="profile-title",
+                             classes="figure-title", markup=False)
                 yield Select([(words, m) for m, words in MODEL_WORDS.items()], value=self.model,
                              allow_blank=False, compact=True, id="profile-model")
                 flights = Select([(f"flight {k}: {_flight_words(f)}", k)

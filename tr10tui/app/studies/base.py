@@ -28,6 +28,7 @@ from tr10tui.plots.study_curves import StudyChart, cursor_stops, nearest_stop, r
 from tr10tui.studies.checks import UNITLESS, check_number
 from tr10tui.studies.rocket import study_rocket
 from tr10tui.studies.settings import settings, updated_table
+from tr10tui.textsafe import visible
 
 __all__ = ["StudyScreen", "field", "number_input", "reset_table"]
 
@@ -97,7 +98,8 @@ class StudyScreen(Modal[dict | None]):
 
     def compose(self) -> ComposeResult:
         with Vertical(classes="study-box"):
-            yield Static(f"{self.TITLE_TEXT} — {self.worksheet.title}", classes="study-title")
+            yield Static(f"{self.TITLE_TEXT} — {visible(self.worksheet.title)}", classes="study-title",
+                         markup=False)
             yield Static("", id="study-problem", classes="study-problem")
             if self.rocket is not None:
                 yield from self.compose_body()
