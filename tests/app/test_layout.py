@@ -12,9 +12,10 @@ from textual.containers import ScrollableContainer
 from textual.widgets import Button, Static
 from textual.widgets._footer import FooterKey
 
-from tests.helpers.app import running, settle, summary, type_into, until
+from tests.helpers.app import field_columns, running, settle, summary, type_into, until
 from tests.helpers.paths import ROOT
 from tr10tui.app import make_app
+from tr10tui.app.work_area.field import Field
 from tr10tui.app.work_area.step_view import StepView
 
 #: (width, height) of the three layouts: one column, two panes, three panes.
@@ -34,7 +35,7 @@ def _scrolls_vertically(widget) -> bool:
 def _clipped(screen) -> list[str]:
     """Every widget on ``screen`` that is cut: wider than the room it is given (no widget may
     be cut left or right), cut at the top or bottom by a container that does not scroll,
-    or a Static whose text needs more lines than it has."""
+    or a Static or a field whose text needs more lines than it has."""
     cut = []
     for widget in screen.walk_children():
         if not widget.display:
@@ -50,7 +51,7 @@ def _clipped(screen) -> list[str]:
             cut.append(f"{widget!r} {region} beside {clip}")
         elif (region.y < clip.y or region.bottom > clip.bottom) and not _scrolls_vertically(widget):
             cut.append(f"{widget!r} {region} above or below {clip}")
-        if isinstance(widget, Static) and widget.content_size.width > 0:
+        if isinstance(widget, (Static, Field)) and widget.content_size.width > 0:
             size = widget.content_size
             needed = widget.get_content_height(size, size, size.width)
             if needed > size.height:
@@ -185,7 +186,7 @@ async def test_a_typed_cda_leaves_c_d_unused_and_the_figure_pane_follows_the_foc
         screen = app.screen
 
         def hint(ident):
-            return screen.query_one("#" + ident).parent.query_one(".field-info").render().plain
+            return field_columns(app, ident)[2]
 
         def apogee_ft() -> float:
             return float(summary(app).split("Apogee ")[1].split(" ft")[0])

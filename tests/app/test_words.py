@@ -4,7 +4,16 @@ and the warnings in the summary."""
 
 import re
 
-from tests.helpers.app import WORKSHEETS, problem, running, settle, step_text, summary, type_into
+from tests.helpers.app import (
+    WORKSHEETS,
+    field_columns,
+    problem,
+    running,
+    settle,
+    step_text,
+    summary,
+    type_into,
+)
 from tr10tui.app import make_app
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import format as fmt
@@ -74,10 +83,10 @@ async def test_the_work_area_in_metric_with_strange_values_and_warnings():
     app = make_app()  # the report's sample problem: an A8-3, 28 oz of thrust
     async with running(app, (120, 40)) as pilot:
         thrust = app.query_one("#stage-1-thrust")
-        assert thrust.parent.query_one(".field-unit").render().plain == "ozf"
+        assert field_columns(app, "stage-1-thrust")[:2] == ("Average thrust T", "ozf")
         assert "a = 28.63 g's" in step_text(app, "3")
         await pilot.press("f4")  # metric
-        assert thrust.parent.query_one(".field-unit").render().plain == "N"
+        assert field_columns(app, "stage-1-thrust")[1] == "N"
         assert thrust.placeholder == f"{28 * N_PER_OZF:.3f}"  # 4 significant digits
         step3 = step_text(app, "3")
         assert f"{28 * N_PER_OZF:.1f} N / " in step3 and "g's" in step3

@@ -154,6 +154,20 @@ def field_of(app, input_id: str):
     return app.query_one("#" + input_id).parent
 
 
+def field_columns(app, input_id: str) -> tuple[str, str, str]:
+    """(label, unit, hint) as the field of ``input_id`` draws them, read back off its text by
+    the columns the control stands in (its left margin, itself, its right margin)."""
+    field = field_of(app, input_id)
+    control = field.control.region
+    left = control.x - field.content_region.x
+    right = left + control.width + field.control.styles.margin.right
+    rows = text(field).splitlines()
+    label = " ".join(r[:left].strip() for r in rows if r[:left].strip())
+    unit = rows[0][left + control.width:right].strip()
+    hint = " ".join(r[right:].strip() for r in rows if r[right:].strip())
+    return label, unit, hint
+
+
 def problem(app, input_id: str) -> str | None:
     """The reason shown beside a field, or None when it is not marked."""
     return field_of(app, input_id).problem

@@ -7,12 +7,13 @@ message stops at the field instead of bubbling through the six containers above 
 
 from typing import Protocol
 
-from textual.containers import Horizontal
+from textual.content import Content
 from textual.geometry import Size
 from textual.reactive import Reactive
-from textual.widgets import Input, Select, Static
+from textual.widget import Widget
+from textual.widgets import Input, Select
 
-from tr10tui.app.work_area.cached import CachedStatic, StyledWhenMounted
+from tr10tui.app.work_area.cached import StyledWhenMounted
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.schema import MAX_TITLE_CHARS
@@ -62,72 +63,131 @@ class FieldInput(StyledWhenMounted, Input):
         return self._title[1]
 
 
-class FieldLabel(StyledWhenMounted, Static):
-    """A field's label."""
-
-
-class Field(StyledWhenMounted, Horizontal):
+class Field(StyledWhenMounted, Widget):
     """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
 
-    The label, the control, the unit (entry fields only), and a line that shows
-    the hint, or (marked in colour) the reason the value cannot be used.  A ``bare``
-    field (the rocket's name, which nothing checks) has the label and the control alone.
+    The control is the field's one child; the field draws the rest itself, as text around
+    it: the label in the control's left margin, the unit (entry fields only) in its right
+    margin, and after that a hint, or (marked in colour) the reason the value cannot be
+    used.  So the columns are the control's margins in the CSS (``work_area.tcss``), and a
+    field is two widgets, not five: the work area has some twenty fields, and every widget
+    costs its share of each layout and of the start.  A ``bare`` field (the rocket's name,
+    which nothing checks) has the label and the control alone.
+
+    Lines too long for their column wrap, and the field grows to the taller column.
     """
+
+    COMPONENT_CLASSES = {"field--label", "field--unit", "field--info"}
+
+    #: The narrowest hint column worth having: below it the hint goes under the control.
+    MIN_INFO_WIDTH = 12
 
     def __init__(self, label: str, control, *, path: str, unit: str = "", hint: str = "",
                  id: str | None = None, bare: bool = False):
-        super().__init__(id=id, classes="field")
+        super().__init__(control, id=id, classes="field")
         self.label = label
         self.control = control
         self.path = path
-        self._unit = unit
+        self._unit = unit if not (bare or isinstance(control, Select)) else ""
         self._hint = hint
         self._problem: str | None = None
         self._bare = bare
-        self._unit_text = self._info_text = None
+        self._height: int | None = None
 
-    def compose(self):
-        # A Static, not a Label (a Static of width auto, which the CSS sets to 24 here): each
-        # Label is matched against the Label rules too, and their CSS parsed at start-up.
-        yield FieldLabel(self.label, classes="field-label")
-        yield self.control
+    # -------------------------------------------------------------- what it shows
+
+    @property
+    def unit(self) -> str:
+        """The unit shown beside the control ('' for none)."""
+        return self._unit
+
+    @property
+    def info(self) -> str:
+        """The line after the unit: the problem (marked ⚠) or the hint ('' for a bare field)."""
         if self._bare:
-            return
-        if not isinstance(self.control, Select):
-            self._unit_text = CachedStatic(self._unit, hide_empty=False, classes="field-unit")
-            yield self._unit_text
-        self._info_text = CachedStatic(self._info(), hide_empty=False, classes="field-info")
-        yield self._info_text
-
-    def _info(self) -> str:
+            return ""
         return "⚠ " + self._problem if self._problem else self._hint
-
-    def _mounted(self) -> bool:
-        return self.is_mounted and bool(self.children) and not self._bare
-
-    def set_problem(self, message: str | None) -> None:
-        if message == self._problem:
-            return
-        self._problem = message
-        self.set_class(message is not None, "-bad")
-        if self._mounted():
-            self._info_text.show(self._info())
 
     @property
     def problem(self) -> str | None:
         return self._problem
 
+    def set_problem(self, message: str | None) -> None:
+        if message != self._problem:
+            self._problem = message
+            self.set_class(message is not None, "-bad")
+            self._changed()
+
     def set_unit(self, text: str) -> None:
-        if text != self._unit:
+        if text != self._unit and not (self._bare or isinstance(self.control, Select)):
             self._unit = text
-            if self._mounted() and not isinstance(self.control, Select):
-                self._unit_text.show(text)
+            self._changed()
 
     def set_hint(self, text: str) -> None:
         if text != self._hint:
             self._hint = text
-            if self._mounted() and not self._problem:
-                self._info_text.show(self._info())
+            self._changed()
+
+    def _changed(self) -> None:
+        """Repaint; and lay out again only when the field's height changes."""
+        if not self.is_mounted:
+            return
+        width = self.content_region.width
+        height = self._lines_needed(width) if width else None
+        self.refresh(layout=height is None or height != self._height)
+
+    # -------------------------------------------------------------- drawing
+
+    def _columns(self, width: int) -> tuple[int, int, int, int]:
+        """(label, control, unit, hint) column widths for a field ``width`` cells wide."""
+        margin = self.control.styles.margin
+        control = self.control.outer_size.width
+        if not control:  # not laid out yet: its width from the CSS, if that is in cells
+            scalar = self.control.styles.width
+            control = int(scalar.value) if scalar is not None and scalar.is_cells else 0
+        return (margin.left, control, margin.right,
+                max(0, width - margin.left - control - margin.right))
+
+    def _wrapped(self, width: int) -> tuple[list[Content], list[Content], bool]:
+        """The label's lines, the hint's lines, and whether the hint goes under the control."""
+        label_w, _, _, info_w = self._columns(width)
+        label = Content(self.label).wrap(max(1, label_w - 1)) if label_w > 1 else []
+        info = self.info
+        below = bool(info) and info_w < self.MIN_INFO_WIDTH
+        if below:
+            info_w = max(1, width - label_w)
+        return label, (Content(info).wrap(info_w) if info else []), below
+
+    def _lines_needed(self, width: int) -> int:
+        label, info, below = self._wrapped(width)
+        return max(1, len(label)) + len(info) if below else max(1, len(label), len(info))
+
+    def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
+        self._height = self._lines_needed(width) if width else 0
+        return max(self._height, super().get_content_height(container, viewport, width))
+
+    def render(self) -> Content:
+        width = self.content_region.width
+        if not width:
+            return Content("")
+        label_w, control_w, unit_w, _ = self._columns(width)
+        label, info, below = self._wrapped(width)
+        style = {name: self.get_visual_style(f"field--{name}") for name in ("label", "unit", "info")}
+        top = max(1, len(label))
+        lines = []
+        for row in range(top + len(info) if below else max(top, len(info))):
+            left = label[row] if row < len(label) else Content("")
+            line = [left.pad_right(label_w - left.cell_length).stylize(style["label"])]
+            if below and row >= top:
+                line.append(info[row - top].stylize(style["info"]))
+            else:
+                unit = Content(f" {self._unit}" if row == 0 and self._unit else "").truncate(unit_w)
+                line += [Content(" " * control_w),
+                         unit.pad_right(unit_w - unit.cell_length).stylize(style["unit"])]
+                if not below and row < len(info):
+                    line.append(info[row].stylize(style["info"]))
+            lines.append(Content.assemble(*line))
+        return Content("\n").join(lines)
 
 
 def number_field(label: str, path: str, value, unit: str, input_id: str, system: str, *,
