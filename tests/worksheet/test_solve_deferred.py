@@ -7,16 +7,14 @@ ways of reading the same solution (any order, a copy, a pickle) with each other.
 """
 
 import copy
-import inspect
 import pickle
-from dataclasses import FrozenInstanceError, dataclass, field
+from dataclasses import FrozenInstanceError, dataclass
 
 import pytest
 
 from tests.helpers.paths import SAMPLE, WORKSHEETS
 from tr10tui.worksheet import load, solve
 from tr10tui.worksheet.deferred import DeferredWords
-from tr10tui.worksheet.fast_init import direct_init
 from tr10tui.worksheet.model import Stage
 from tr10tui.worksheet.solution import InputGroup, Problem, Solution, Step
 
@@ -120,52 +118,6 @@ def test_deferred_words_are_written_once_when_first_read():
         said.words = "again"
     with pytest.raises(TypeError):  # a required field: no default
         _Said("c")
-
-
-# --------------------------------------------------------------------------- direct_init
-
-
-@dataclass(frozen=True)
-class _Plain:
-    a: int
-    b: str = "x"
-    c: tuple = ()
-
-
-@direct_init
-@dataclass(frozen=True)
-class _Quick:
-    a: int
-    b: str = "x"
-    c: tuple = ()
-
-
-def test_direct_init_takes_what_the_dataclass_constructor_takes():
-    assert str(inspect.signature(_Quick)) == str(inspect.signature(_Plain))
-    for args, kwargs in (((1,), {}), ((1, "y"), {}), ((), {"a": 2, "c": (3,)})):
-        quick, plain = _Quick(*args, **kwargs), _Plain(*args, **kwargs)
-        assert (quick.a, quick.b, quick.c) == (plain.a, plain.b, plain.c)
-    assert _Quick(1) == _Quick(1) and hash(_Quick(1)) == hash(_Quick(1))
-    with pytest.raises(TypeError):
-        _Quick()
-    with pytest.raises(TypeError):
-        _Quick(1, "y", (), 4)
-    with pytest.raises(FrozenInstanceError):
-        _Quick(1).a = 2
-
-
-def test_direct_init_refuses_a_class_it_would_get_wrong():
-    @dataclass(frozen=True)
-    class Factory:
-        items: list = field(default_factory=list)
-
-    @dataclass
-    class Mutable:
-        a: int
-
-    for cls in (Factory, Mutable):
-        with pytest.raises(TypeError):
-            direct_init(cls)
 
 
 def test_a_writer_that_fails_fails_every_read_not_only_the_first():

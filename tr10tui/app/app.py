@@ -8,7 +8,6 @@ are all made from it.  The work area itself is
 """
 
 from collections.abc import Coroutine
-from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
 
@@ -24,13 +23,14 @@ from tr10tui.app.file_actions import FileActions
 from tr10tui.app.session import Session
 from tr10tui.app.startup import pause_collection, resume_collection
 from tr10tui.app.work_area.screen import WorkAreaScreen
+from tr10tui.records import record
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import Solution
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.model import Worksheet
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Action:
     """One thing the user can do: its action, the words for it, and the key (if any)."""
 

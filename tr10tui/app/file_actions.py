@@ -13,12 +13,12 @@ design that cannot be read, or a configuration that cannot be a worksheet, is re
 in a message: nothing is written and the worksheet open stays as it was.
 """
 
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tr10tui.app.session import Session
 from tr10tui.errors import Tr10Error, WorksheetFileError
+from tr10tui.records import record
 
 if TYPE_CHECKING:
     from tr10tui.app.app import WorkbookApp
@@ -36,7 +36,7 @@ def unsaved_changes(name: str, doing: str):
     )
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class DesignSession(Session):
     """A worksheet imported from an OpenRocket design, not saved yet."""
 

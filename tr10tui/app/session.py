@@ -8,10 +8,11 @@ changes they no longer apply).  No textual here: the app shows a session.
 """
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
 from tr10tui.errors import WorksheetFileError
+from tr10tui.records import record
 from tr10tui.worksheet import Solution, fields, solve
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import file as io
@@ -36,7 +37,7 @@ def new_worksheet() -> tuple[Worksheet, str | None]:
     return sample_problem(), None
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class Session:
     """One worksheet in the workbook, and where it came from."""
 

@@ -33,9 +33,9 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 
 from tr10tui.errors import CatalogError
+from tr10tui.records import record
 
 __all__ = [
     "IMPULSE_CLASSES",
@@ -146,7 +146,7 @@ _DELAY = re.compile(r"(?P<secs>\d+)(?P<adj>A?)(?P<after>[A-Z]*)\Z", re.IGNORECAS
 _PLUG = re.compile(r"P(?P<after>T?)\Z", re.IGNORECASE)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Designation:
     """A motor designation split into its parts (see the module docstring).
 

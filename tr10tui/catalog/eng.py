@@ -34,7 +34,6 @@ from __future__ import annotations
 import functools
 import os
 import re
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -54,6 +53,7 @@ from tr10tui.catalog.motor_limits import (
     read_regular_bytes,
 )
 from tr10tui.errors import CatalogError, WorksheetFileError
+from tr10tui.records import record
 from tr10tui.textsafe import visible
 from tr10tui.units import N_PER_LBF as LBF_N
 from tr10tui.units import OZ_PER_KG, OZF_PER_N
@@ -89,7 +89,7 @@ class MotorNotFoundError(CatalogError):
     """:func:`find_motor` found no motor of that name (not an ambiguous one)."""
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class EngMotor:
     """One motor of a RASP file, as written, with the figures derived from its curve.
 

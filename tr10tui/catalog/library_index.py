@@ -17,10 +17,11 @@ from __future__ import annotations
 import functools
 import json
 import re
-from dataclasses import dataclass, fields
+from dataclasses import fields
 
 from tr10tui.catalog.designations import IMPULSE_CLASSES, class_bounds
 from tr10tui.errors import CatalogError
+from tr10tui.records import record
 
 __all__ = [
     "DATA_SOURCES",
@@ -54,7 +55,7 @@ def name_key(text: str) -> str:
     return re.sub(r"[^0-9A-Za-z/.]", "", text).upper()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class LibraryMotor:
     """One bundled thrust-curve file: its motor and the figures of its curve.
 

@@ -21,11 +21,11 @@ import functools
 import operator
 import re
 import tomllib
-from dataclasses import dataclass
 from pathlib import Path
 
 from tr10tui.catalog.designations import IMPULSE_CLASSES, impulse_class
 from tr10tui.errors import CatalogError
+from tr10tui.records import record
 from tr10tui.units import N_PER_OZF, OZ_PER_KG
 
 __all__ = [
@@ -44,7 +44,7 @@ _CLASS_RANK = {name: rank for rank, (name, _) in enumerate(IMPULSE_CLASSES)}
 _CODE_RE = re.compile(r"(?P<cls>(?:1/[248])?[A-Z])(?P<thrust>\d+)")
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Motor:
     """One motor type of the catalogue, with every delay it was made with.
 

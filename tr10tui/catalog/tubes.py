@@ -15,10 +15,10 @@ import functools
 import math
 import re
 import tomllib
-from dataclasses import dataclass
 from pathlib import Path
 
 from tr10tui.errors import CatalogError
+from tr10tui.records import record
 
 __all__ = ["CLUSTER_PACKING", "BodyTube", "all_tubes", "cluster_width", "get_tube"]
 
@@ -60,7 +60,7 @@ def cluster_width(count: int, motor_diameter: float) -> float:
     return CLUSTER_PACKING[int(count)] * float(motor_diameter)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class BodyTube:
     """One Estes body tube.
 

@@ -8,9 +8,10 @@ the two that exists.  No textual and no rich here.
 """
 
 import tomllib
-from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
+
+from tr10tui.records import record
 
 #: The worksheet a new workbook starts from: the report's sample problem.
 SAMPLE = "sample-problem.toml"
@@ -34,7 +35,7 @@ def folder() -> Path:
     return source_folder() or package_folder()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Example:
     """A bundled worksheet: its file and the title it gives itself."""
 

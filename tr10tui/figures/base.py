@@ -6,9 +6,11 @@ Shared by the chart modules of :mod:`tr10tui.figures` (numpy only; no textual, n
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
+
+from tr10tui.records import record
 
 __all__ = ["Chart", "Curve", "MotorNumbers", "Reading", "axis_top", "with_notes"]
 
@@ -16,7 +18,7 @@ __all__ = ["Chart", "Curve", "MotorNumbers", "Reading", "axis_top", "with_notes"
 SAMPLES = 161
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Curve:
     """One curve of a chart: y against x at a fixed value of the chart's parameter."""
 
@@ -27,7 +29,7 @@ class Curve:
     own: bool = False  #: the worksheet's own parameter value, drawn highlighted
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Reading:
     """The worksheet's operating point on a chart and what the chart reads there."""
 
@@ -37,7 +39,7 @@ class Reading:
     notes: tuple[str, ...] = ()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Chart:
     """A regenerated figure: curves, axes and the worksheet's reading."""
 
@@ -53,7 +55,7 @@ class Chart:
     notes: tuple[str, ...] = field(default_factory=tuple)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MotorNumbers:
     """The numbers a burnout chart is drawn for (a catalogue :class:`~tr10tui.catalog.Motor` also fits)."""
 

@@ -9,14 +9,16 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
+
+from tr10tui.records import record
 
 __all__ = ["DescentSegment", "FlightAnalysis"]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class DescentSegment:
     """A straight-line fit to part of the descent.
 
@@ -40,7 +42,7 @@ class DescentSegment:
     samples: int
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class FlightAnalysis:
     """The events of one logged flight (see :mod:`tr10tui.flightlog.events` for each).
 

@@ -57,7 +57,8 @@ Two stations in line with the rocket, elevation only (:func:`two_station_in_line
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+
+from tr10tui.records import record
 
 #: A two-station track closes when its closure is at most this [%].
 CLOSURE_LIMIT_PERCENT = 10.0
@@ -66,7 +67,7 @@ CLOSURE_LIMIT_PERCENT = 10.0
 NARROW_CROSSING_DEG = 15.0
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class TrackingResult:
     """The reduced altitude of one tracked flight.
 

@@ -7,10 +7,12 @@ first (stage 0 is the sustainer).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 
 import numpy as np
+
+from tr10tui.records import record
 
 __all__ = [
     "OrkBodyTube",
@@ -26,7 +28,7 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OrkMotor:
     """One motor of a mount in one configuration (a cluster's motors are ``count`` of these).
 
@@ -57,7 +59,7 @@ class OrkMotor:
         return f"{self.designation}-{self.delay_s:g}"
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OrkBodyTube:
     """A body tube of the outer chain and its outer diameter [m] (``None``: unknown)."""
 
@@ -69,7 +71,7 @@ class OrkBodyTube:
     length_m: float | None = None
 
 
-@dataclass
+@record
 class OrkComponent:
     """A part of the design and the masses the file gives for it [kg].
 
@@ -88,7 +90,7 @@ class OrkComponent:
     children: list[OrkComponent] = field(default_factory=list)
 
 
-@dataclass
+@record
 class OrkMotorMount:
     """An inner tube (or body tube) that holds motors; ``motor_count`` from its cluster."""
 
@@ -100,7 +102,7 @@ class OrkMotorMount:
     motors: dict[str, OrkMotor] = field(default_factory=dict)
 
 
-@dataclass
+@record
 class OrkStage:
     """One stage; ``number`` is OpenRocket's (0 = the top stage, the sustainer)."""
 
@@ -120,7 +122,7 @@ class OrkStage:
     outer_radii_m: list[tuple[float | None, float | None]] = field(default_factory=list)
 
 
-@dataclass
+@record
 class OrkConfiguration:
     """A motor ("flight") configuration: which motors fly, per stage."""
 
@@ -138,7 +140,7 @@ class OrkConfiguration:
         return self.active.get(stage, True)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OrkConditions:
     """A simulation's launch conditions (SI units; ``None`` where the file gives none)."""
 
@@ -154,7 +156,7 @@ class OrkConditions:
     pressure_pa: float | None
 
 
-@dataclass
+@record
 class OrkBranch:
     """One ``<databranch>``: named columns (float arrays, SI) and its flight events."""
 
@@ -179,7 +181,7 @@ class OrkBranch:
         return 0 if first is None else len(first)
 
 
-@dataclass
+@record
 class OrkSimulation:
     """A stored simulation: its conditions, summary and data branches."""
 
@@ -201,7 +203,7 @@ class OrkSimulation:
         return self.branches[0] if self.branches else None
 
 
-@dataclass
+@record
 class OrkDesign:
     """An OpenRocket design as read from its file."""
 

@@ -24,10 +24,10 @@ from __future__ import annotations
 
 import math
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass
 
 from tr10tui.openrocket.design import OrkBodyTube
 from tr10tui.openrocket.elements import Context, clean, is_true, text_of
+from tr10tui.records import record
 
 __all__ = ["OUTER_CHAIN", "OuterPart", "read_outer_part", "resolve_chain"]
 
@@ -35,7 +35,7 @@ __all__ = ["OUTER_CHAIN", "OuterPart", "read_outer_part", "resolve_chain"]
 OUTER_CHAIN = ("nosecone", "transition", "bodytube")
 
 
-@dataclass
+@record
 class OuterPart:
     """An outer-chain component while radii are being resolved."""
 

@@ -35,7 +35,7 @@ rod is also the worksheet's ``[site] rod_length_ft``.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from tr10tui import units
 from tr10tui.errors import InputError, Tr10Error
@@ -50,6 +50,7 @@ from tr10tui.openrocket.design import (
 from tr10tui.openrocket.document import OrkFileError
 from tr10tui.openrocket.site import site_table
 from tr10tui.openrocket.weights import weights_from_parts, weights_from_simulation
+from tr10tui.records import record
 
 __all__ = [
     "REPORT_CD",
@@ -100,7 +101,7 @@ def default_motor_name(motor: OrkMotor, top: bool) -> str:
     return f"{motor.designation}-{motor.delay_s:g}"
 
 
-@dataclass
+@record
 class ImportedWorksheet:
     """One motor configuration as a worksheet, with notes and any reason it cannot be one."""
 

@@ -14,10 +14,11 @@ and the figures it reads.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from tr10tui.catalog import get_tube
 from tr10tui.figures import charts
+from tr10tui.records import record
 from tr10tui.worksheet import format as fmt
 from tr10tui.worksheet.display_units import solver_words
 from tr10tui.worksheet.model import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
@@ -25,7 +26,7 @@ from tr10tui.worksheet.model import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 __all__ = ["Given", "PageData", "PageStep", "Result", "page_data"]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Result:
     """One answer of a step, as the page prints it."""
 
@@ -42,7 +43,7 @@ class Result:
         return f"{self.number} {self.unit}".rstrip()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PageStep:
     """One numbered step of the work area."""
 
@@ -57,7 +58,7 @@ class PageStep:
     verdict: tuple[str, str] | None = None  #: step 8: (headline, sentence)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Given:
     """One of the rocket's inputs, filled in on both pages."""
 
@@ -65,7 +66,7 @@ class Given:
     value: str
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PageData:
     """Everything a page of one worksheet prints (plain values, no solver objects)."""
 

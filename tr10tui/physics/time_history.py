@@ -30,7 +30,6 @@ at the profile's times.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
@@ -46,6 +45,7 @@ from tr10tui.physics.closed_forms import (
 from tr10tui.physics.constants import C_BETA, G_FTPS2
 from tr10tui.physics.scalar import NO_LIFT_OFF_MESSAGE, STOPS_CLIMBING_MESSAGE
 from tr10tui.physics.stack import Why, fly_stack
+from tr10tui.records import record
 
 __all__ = [
     "CSV_HEADER",
@@ -76,7 +76,7 @@ PHASES = ("thrust", "coast", "descent")
 _SAME_TIME_S = 1e-9
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Burn:
     """One stage's powered flight, as :func:`~tr10tui.physics.stack.fly_stack` flew it."""
 
@@ -90,7 +90,7 @@ class Burn:
     burnout_velocity_fps: float  #: (A2) or (C2) [ft/s]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlightPlan:
     """What a profile needs: the burns in order, the coast, the drag and the delay.
 
@@ -106,7 +106,7 @@ class FlightPlan:
     drag_free: bool = False
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Event:
     """A marked row of a profile."""
 
@@ -118,7 +118,7 @@ class Event:
     index: int  #: row of the profile
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Profile:
     """A flight's time history (arrays of equal length) and its events."""
 
@@ -384,7 +384,7 @@ def _index(t, when) -> int:
 # --------------------------------------------------------------------------- a numerical flight
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlownRows:
     """A numerical flight's rows, for :func:`rows_profile` (times from first ignition).
 

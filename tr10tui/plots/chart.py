@@ -8,7 +8,6 @@ reading are rich :class:`~rich.text.Text`, each curve's name in its curve's colo
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from rich.text import Text
 
@@ -26,12 +25,13 @@ from tr10tui.plots.style import (
     hex_color,
 )
 from tr10tui.plots.ticks import FRAME_ROWS, label_rows, tick_label
+from tr10tui.records import record
 
 __all__ = ["CurveStyle", "cursor_stops", "cursor_text", "curve_styles", "draw_chart", "legend_text",
            "reading_text"]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class CurveStyle:
     """How one curve of a chart is drawn and named in the legend."""
 

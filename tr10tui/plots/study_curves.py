@@ -17,7 +17,6 @@ paper.  rich is allowed (the reading is :class:`rich.text.Text`); textual is not
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 from rich.text import Text
@@ -44,6 +43,7 @@ from tr10tui.plots.ticks import (
     set_ticks,
     tick_label,
 )
+from tr10tui.records import record
 
 __all__ = [
     "CURSOR",
@@ -74,7 +74,7 @@ _CURSOR_TICKS = 6
 _NAME_COLUMNS = 9
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Curve:
     """One curve of a study chart: y against x, a name, and how its values read.
 
@@ -90,7 +90,7 @@ class Curve:
     color: tuple[int, int, int] | None = None  #: RGB; default by the curve's place
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Mark:
     """A value marked on a chart: a vertical guide at ``x``, a point at (x, y) when y is given.
 
@@ -104,7 +104,7 @@ class Mark:
     guide_color: tuple[int, int, int] = GUIDE
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class StudyChart:
     """What one study plot shows: curves against one input, the worksheet's value marked."""
 

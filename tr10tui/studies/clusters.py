@@ -5,11 +5,12 @@ numpy only: no textual, no rich.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from typing import ClassVar
 
 import numpy as np
 
+from tr10tui.records import record
 from tr10tui.studies.checks import check_numbers, check_whole, require_single_stage
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.limits import MAX_MOTORS_PER_STAGE, MIN_CLUSTER
@@ -22,7 +23,7 @@ __all__ = ["ClusterStudy", "PayloadCurve", "cluster_study", "payload_at_thrust_t
 _DEFAULT_POINTS = 91
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PayloadCurve:
     """One rocket of the comparison against payload (``cluster`` or ``single`` in the JSON)."""
 
@@ -32,7 +33,7 @@ class PayloadCurve:
     max_payload_oz: float  #: heaviest payload it lifts off with [oz]
 
 
-@dataclass
+@record
 class ClusterStudy:
     """Clusters against payload: N motors beside one motor on the same airframe."""
 

@@ -5,10 +5,11 @@ numpy only: no textual, no rich.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 
 from tr10tui.errors import InputError
 from tr10tui.physics import drag_free_altitude
+from tr10tui.records import record
 from tr10tui.studies.checks import require_motor
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.motors import single_stage_totals
@@ -17,7 +18,7 @@ from tr10tui.studies.rocket import WHY_TEXT, StudyRocket
 __all__ = ["DragComparison", "FlightNumbers", "drag_comparison"]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlightNumbers:
     """The numbers of one flight to apogee that Experiment 1 sets side by side."""
 
@@ -38,7 +39,7 @@ class FlightNumbers:
         return asdict(self)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class DragComparison:
     """Experiment 1: the rocket with drag beside the same rocket without (C_DA = 0)."""
 

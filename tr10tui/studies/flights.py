@@ -38,7 +38,6 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
 from pathlib import Path, PurePosixPath, PureWindowsPath
 
 from tr10tui.catalog.motor_limits import MAX_PATH_CHARS
@@ -46,6 +45,7 @@ from tr10tui.errors import InputError
 from tr10tui.flightlog.events import analyse_flight
 from tr10tui.flightlog.formats import read_flight_log
 from tr10tui.flightlog.tracking import single_station, two_station_azimuth, two_station_in_line
+from tr10tui.records import record
 from tr10tui.studies.checks import check_number
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
 from tr10tui.textsafe import is_control
@@ -96,7 +96,7 @@ TRACKING_WORDS = {"single": "one station (elevation)", "azimuth": "two stations 
                   "in-line": "two stations in line"}
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Tracking:
     """A tracking reading: the method and its readings (:data:`TRACKING_KEYS`)."""
 
@@ -123,7 +123,7 @@ class Tracking:
         return result
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlightRecord:
     """One measured flight (any of the numbers may be missing, but not both measurements)."""
 

@@ -30,7 +30,7 @@ numpy only (through the physics); no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, replace
+from dataclasses import asdict, replace
 from typing import NamedTuple
 
 from tr10tui.catalog.designations import best_delay, code_of, with_delay
@@ -41,6 +41,7 @@ from tr10tui.physics.average_altitude import average_altitude_flight
 from tr10tui.physics.launch_rod import rod_exit_speed
 from tr10tui.physics.stack import StageNumbers, Why, fly_stack, ignition_weights
 from tr10tui.physics.thrust_curve import StageCurve, fly_stages
+from tr10tui.records import record
 from tr10tui.worksheet.verdict import _discontinued_delays
 
 __all__ = ["DEFAULT_ROD_LENGTH_FT", "MODELS", "BestEstimate", "Ledger", "LedgerRow",
@@ -66,7 +67,7 @@ _CAUSES = {"closed-today": "today's measured totals", "curve": "the real thrust 
            "atmosphere": "the thinning air"}
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class LedgerRow:
     """One row: a model's flight, and how far it moves the answer from the row it follows."""
 
@@ -82,7 +83,7 @@ class LedgerRow:
     note: str | None = None  #: where its numbers came from, in words
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class NotComputed:
     """A row the ledger could not compute, and why."""
 
@@ -91,7 +92,7 @@ class NotComputed:
     reason: str
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class BestEstimate:
     """The fullest model computed: its flight and the delay it recommends."""
 
@@ -119,7 +120,7 @@ class BestEstimate:
                                                    if self.recommended_no_longer_made else "")
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Ledger:
     """Result of :func:`ledger`."""
 

@@ -13,7 +13,7 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import ClassVar
 
 import numpy as np
@@ -21,6 +21,7 @@ import numpy as np
 from tr10tui.errors import InputError
 from tr10tui.physics import density_ratio
 from tr10tui.physics.inverse import cd_each
+from tr10tui.records import record
 from tr10tui.studies.checks import check_numbers, range_words, require_area, require_single_stage
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.limits import MAX_FLIGHTS, TEMPERATURE_RANGE_F
@@ -36,7 +37,7 @@ MIN_FLIGHTS = 3
 WHAT = "Experiment 2 (drag coefficient from flights)"
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Measurement:
     """One measured number and the C_D it gives (or why none can)."""
 
@@ -57,7 +58,7 @@ class Measurement:
         return json_fields(self, self.JSON_FIELDS)
 
 
-@dataclass
+@record
 class CdMeasurement:
     """Experiment 2's result: a C_D for each measurement, their mean and spread.
 
@@ -252,7 +253,7 @@ def cd_grid(measurement: CdMeasurement | None, current_cd: float | None, points:
     return np.linspace(0.0, top, points)
 
 
-@dataclass
+@record
 class TraceMeasurement:
     """Experiment 2 from logged traces: one C_D per log (:func:`measure_cd_traces`).
 

@@ -36,7 +36,7 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 from pathlib import Path
 from typing import ClassVar
 
@@ -44,6 +44,7 @@ import numpy as np
 
 from tr10tui.errors import InputError, Tr10Error
 from tr10tui.flightlog import analyse_flight, read_flight_log
+from tr10tui.records import record
 from tr10tui.studies.flights import FlightRecord, flights_from_table, log_path
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.profile import DEFAULT_STEP_S, predicted_flight
@@ -69,7 +70,7 @@ _BISECTIONS = 60
 # ----------------------------------------------------------------------------- the flight
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class MeasuredFlight:
     """One recorded flight and, when it has one, its log read and analysed."""
 
@@ -150,7 +151,7 @@ def measured_flight(flight: FlightRecord, base_dir=None, number: int = 1, *,
 # ----------------------------------------------------------------------------- the delay
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class EjectionCheck:
     """Whether the ejection came before, near or after the measured apogee, and by how much."""
 
@@ -240,7 +241,7 @@ def check_flights(flights, base_dir=None, *, units: str | None = None) -> list[E
 # ----------------------------------------------------------------------------- the comparison
 
 
-@dataclass(eq=False)
+@record(eq=False)
 class FlightComparison:
     """A measured flight beside a model's prediction (see the module's description).
 

@@ -12,13 +12,12 @@ numpy only: no textual, no rich.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from tr10tui.catalog import Motor, resolve_designation
 from tr10tui.catalog.designations import best_delay
 from tr10tui.errors import Tr10Error
+from tr10tui.records import record
 from tr10tui.studies.rocket import StageSpec, StudyRocket
 
 __all__ = [
@@ -70,7 +69,7 @@ def single_stage_totals(rocket: StudyRocket) -> tuple[float, float, float, float
             st.burn_s)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MotorArrays:
     """One stage whose motor is each of many motors: the fields :func:`fly_stack` reads.
 

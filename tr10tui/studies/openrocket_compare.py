@@ -40,9 +40,9 @@ numpy only (through the ledger); no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from tr10tui.errors import Tr10Error
+from tr10tui.records import record
 from tr10tui.studies.jsonable import json_value
 from tr10tui.studies.ledger import measured_stages, rod_length_ft
 from tr10tui.textsafe import visible
@@ -63,7 +63,7 @@ _SAME_FT = 0.01
 _MODELS_WITH_CURVES = ("curve", "atmosphere")
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Beside:
     """One quantity: OpenRocket's stored value beside the closed form's and the best estimate's."""
 
@@ -80,7 +80,7 @@ class Beside:
     best_estimate_difference_percent: float | None
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class ExplainedPart:
     """One part of the way from TR-10's apogee to OpenRocket's: ``change_ft = to_ft − from_ft``."""
 
@@ -96,7 +96,7 @@ class ExplainedPart:
     rows: tuple = ()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OpenRocketComparison:
     """Result of :func:`compare`."""
 

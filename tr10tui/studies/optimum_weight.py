@@ -6,12 +6,12 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
 
 from tr10tui.errors import InputError
+from tr10tui.records import record
 from tr10tui.studies.checks import require_motor
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.motors import best_delay, lift_limit_oz
@@ -24,7 +24,7 @@ _GOLDEN = (math.sqrt(5.0) - 1.0) / 2.0
 _GOLDEN_STEPS = 200  # the bound of the golden-section loop (its tolerance is met long before)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class OptimumWeight:
     """The ballast that gives the highest apogee, or none when the rocket is heavy enough."""
 

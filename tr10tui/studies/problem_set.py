@@ -37,10 +37,10 @@ from __future__ import annotations
 
 import math
 import random
-from dataclasses import dataclass
 
 from tr10tui.catalog import all_motors, all_tubes, designation
 from tr10tui.errors import InputError
+from tr10tui.records import record
 from tr10tui.units import MM_PER_IN
 from tr10tui.worksheet import Stage, Worksheet, solve
 
@@ -121,7 +121,7 @@ if not (SITE_MIN_FT <= SITE_ALTITUDES_FT[0] and SITE_ALTITUDES_FT[1] <= SITE_MAX
     raise ImportError("the problem set's site ranges lie outside what the worksheet accepts")
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class ProblemSet:
     """The problems, each solved, and how many candidates each took."""
 

@@ -9,7 +9,7 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import ClassVar, NamedTuple
 
 import numpy as np
@@ -17,6 +17,7 @@ import numpy as np
 from tr10tui.catalog import all_motors, designation
 from tr10tui.errors import InputError
 from tr10tui.physics.launch_rod import rod_exit_speed
+from tr10tui.records import record
 from tr10tui.studies.checks import check_number, check_whole, require_single_stage
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.limits import MAX_MOTORS_PER_STAGE, MAX_ROD_FT
@@ -48,7 +49,7 @@ class Exclusion(NamedTuple):
     reason: str
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MotorRank:
     """One motor that fits, flown in the rocket."""
 
@@ -75,7 +76,7 @@ class MotorRank:
         return json_fields(self, self.JSON_FIELDS)
 
 
-@dataclass
+@record
 class MotorRanking:
     """The ranking, with what was left out and why."""
 

@@ -22,7 +22,7 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +30,7 @@ import numpy as np
 from tr10tui.errors import InputError
 from tr10tui.physics.stack import StackFlight, Why
 from tr10tui.physics.stack import fly_stack as _fly_stack
+from tr10tui.records import record
 
 __all__ = [
     "FLIES",
@@ -68,7 +69,7 @@ def fly_stack(empty_weight_oz, stages, cda_in2, sigma=1.0) -> StackFlight:
                          "values") from None
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class StageSpec:
     """One stage of a study rocket: N identical motors and the airframe that drops with them.
 
@@ -93,7 +94,7 @@ class StageSpec:
         return self.count * self.motor_weight_oz + self.airframe_oz
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class StudyRocket:
     """A checked worksheet reduced to the numbers the closed forms need.
 

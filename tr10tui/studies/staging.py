@@ -8,10 +8,11 @@ numpy only: no textual, no rich.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from typing import ClassVar, NamedTuple
 
 from tr10tui.errors import InputError
+from tr10tui.records import record
 from tr10tui.studies.checks import check_number
 from tr10tui.studies.jsonable import json_fields, json_value
 from tr10tui.studies.motors import motor_code
@@ -45,7 +46,7 @@ class StageLayout(NamedTuple):
     airframe_oz: float  #: the stage's airframe, dropped with it [oz]
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class StagingFlight:
     """One compared rocket as the worksheet's solver flies it."""
 
@@ -62,7 +63,7 @@ class StagingFlight:
         return asdict(self)
 
 
-@dataclass
+@record
 class StagingStudy:
     """Experiment 6: a three-stage rocket beside a two-stage one with a clustered booster."""
 

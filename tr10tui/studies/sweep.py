@@ -17,7 +17,6 @@ numpy only: no textual, no rich.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
@@ -25,6 +24,7 @@ import numpy as np
 from tr10tui.catalog import all_motors
 from tr10tui.errors import InputError
 from tr10tui.physics import density_ratio
+from tr10tui.records import record
 from tr10tui.studies.axes import round_range
 from tr10tui.studies.checks import (
     UNITLESS,
@@ -64,7 +64,7 @@ _ACCEPTED = {
 }
 
 
-@dataclass
+@record
 class SweepResult:
     """Apogee and coast time against one input, with the worksheet's own value marked."""
 

@@ -5,13 +5,13 @@ numpy only: no textual, no rich.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import ClassVar, NamedTuple
 
 import numpy as np
 
 from tr10tui.errors import InputError
 from tr10tui.physics import density_ratio
+from tr10tui.records import record
 from tr10tui.studies.checks import check_numbers, require_motor
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
@@ -33,7 +33,7 @@ REPORT_SITES = (
 _DEFAULT_AXIS_F = (-20.0, 110.0, 131)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class SiteCase:
     """The rocket flown at one launch site and temperature."""
 
@@ -64,7 +64,7 @@ class MarkedFlight(NamedTuple):
     note: str
 
 
-@dataclass
+@record
 class TemperatureStudy:
     """Experiment 4 (Figure 14): apogee against launch temperature at the site."""
 

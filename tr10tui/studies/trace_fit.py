@@ -70,7 +70,7 @@ Single-stage rockets (clustered or not), as Experiment 2.  numpy only.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 from typing import ClassVar
 
 import numpy as np
@@ -80,6 +80,7 @@ from tr10tui.flightlog.events import WINDOW_S, analyse_flight
 from tr10tui.flightlog.smoothing import despike, merge_duplicates
 from tr10tui.physics import density_ratio
 from tr10tui.physics.atmosphere import Atmosphere
+from tr10tui.records import record
 from tr10tui.studies.checks import check_number, require_area, require_single_stage
 from tr10tui.studies.jsonable import json_fields
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
@@ -142,7 +143,7 @@ METHODS = ("numerical", "closed-form")
 _INVPHI = (math.sqrt(5.0) - 1.0) / 2.0
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MethodFit:
     """The C_D one prediction gives the logged coast (or why it gives none).
 
@@ -179,7 +180,7 @@ class MethodFit:
         return json_fields(self, self.JSON_FIELDS)
 
 
-@dataclass
+@record
 class TraceFit:
     """One log fitted: what the log shows, each prediction's C_D, or why there is none.
 
@@ -333,7 +334,7 @@ def _samples(log, analysis):
     return t, h
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class LogAlignment:
     """A log made ready for a prediction's lift-off to be placed on its clock (:func:`align_log`).
 

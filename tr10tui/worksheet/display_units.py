@@ -19,8 +19,8 @@ no "(unitless)" in a message.
 
 import math
 import re
-from dataclasses import dataclass
 
+from tr10tui.records import record
 from tr10tui.units import CM2_PER_IN2, G_PER_OZ, M_PER_FT, MM_PER_IN, N_PER_OZF
 from tr10tui.worksheet import format as fmt
 
@@ -34,7 +34,7 @@ METRIC = "metric"
 SYSTEMS = (REPORT, METRIC)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Conversion:
     """From a report unit to its metric counterpart: metric = factor·report + offset.
 

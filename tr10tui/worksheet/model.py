@@ -5,14 +5,16 @@ bad value can be shown and corrected without losing anything else; checking
 them is :func:`tr10tui.worksheet.validate.check`'s job.
 """
 
-from dataclasses import dataclass, field, replace
+from dataclasses import field, replace
+
+from tr10tui.records import record
 
 #: The report's standard conditions: sea level, 59 °F.
 STANDARD_ALTITUDE_FT = 0.0
 STANDARD_TEMPERATURE_F = 59.0
 
 
-@dataclass
+@record
 class Stage:
     """One stage: N identical motors, the first stage to fire first.
 
@@ -36,7 +38,7 @@ class Stage:
     manufacturer: str | None = None  # the maker, for a designation several makers make
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class PracticeRecord:
     """A student's practice mode on the worksheet (the ``[practice]`` table).
 
@@ -53,7 +55,7 @@ class PracticeRecord:
     shown: int = 0
 
 
-@dataclass
+@record
 class Worksheet:
     """Everything a TR-10 work area asks for (report units: oz, in, ft, °F)."""
 

@@ -43,9 +43,9 @@ No numpy: the standard library and the worksheet's own modules.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from tr10tui.catalog import motor_limits
+from tr10tui.records import record
 from tr10tui.units import OZ_PER_KG, OZF_PER_N
 from tr10tui.worksheet.limits import (
     MAX_DELAY_S,
@@ -68,7 +68,7 @@ __all__ = [
 _G = InputGroup
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Plausible:
     """The plausible range of one input of the form."""
 

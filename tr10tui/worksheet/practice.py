@@ -34,11 +34,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
-from dataclasses import dataclass, field
+from dataclasses import field
 from enum import StrEnum
 
 from tr10tui.physics import scalar
 from tr10tui.physics.constants import G_FTPS2
+from tr10tui.records import record
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import format as fmt
 from tr10tui.worksheet.model import PracticeRecord
@@ -79,7 +80,7 @@ class Judgement(StrEnum):
     WRONG = "wrong"  #: neither, or not a number
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Mark:
     """An answer's mark: its kind ("right", "report", "wrong" or "shown") and one line."""
 
@@ -376,7 +377,7 @@ def mark(solution: Solution, q: Quantity, answer, system: str = units.REPORT) ->
 # --------------------------------------------------------------------------- the score
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Score:
     """How a practice went: answers asked, right, given as the report reads them, shown."""
 
@@ -396,7 +397,7 @@ class Score:
         return words
 
 
-@dataclass
+@record
 class PracticeState:
     """The answers checked (by :func:`answer_key`, a number in the report's units, or the
     text typed when it is not one) and the results shown."""

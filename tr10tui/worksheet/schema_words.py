@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import functools
 import re
-from dataclasses import dataclass
 
 import msgspec
 from msgspec import inspect as mi
+
+from tr10tui.records import record
 
 __all__ = ["NO_DEFAULT", "Problem", "SchemaError", "child", "convert", "type_info", "value_at"]
 
@@ -26,7 +27,7 @@ __all__ = ["NO_DEFAULT", "Problem", "SchemaError", "child", "convert", "type_inf
 NO_DEFAULT = object()
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Problem:
     """A refusal: the key path (0-based indices; () for the whole file) and the words."""
 

@@ -18,13 +18,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields
+from dataclasses import field, fields
 from enum import StrEnum
 
+from tr10tui.records import record
 from tr10tui.units import N_PER_OZF
 from tr10tui.worksheet import format as fmt
 from tr10tui.worksheet.deferred import DeferredWords
-from tr10tui.worksheet.fast_init import direct_init
 from tr10tui.worksheet.limits import STANDARD_ALTITUDE_FT, STANDARD_TEMPERATURE_F
 from tr10tui.worksheet.model import Worksheet
 from tr10tui.worksheet.verdict import Verdict, VerdictKind
@@ -63,8 +63,7 @@ class InputGroup(StrEnum):
     LAUNCH = "launch"  #: the launch rod (the flier's checks only: no step depends on it)
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class Problem:
     """A bad input: the field's TOML path, a sentence for a person, what it blocks."""
 
@@ -73,7 +72,7 @@ class Problem:
     group: InputGroup
 
 
-@dataclass
+@record
 class Quantity:
     """One result of a step, with the report's precision and its own reading."""
 
@@ -102,7 +101,7 @@ class Quantity:
         return abs(answer - self.value) <= slack
 
 
-@dataclass
+@record
 class Step:
     """One numbered step of the work area.
 
@@ -142,8 +141,7 @@ DATA_SET_WORDS = {
 }
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class MotorData:
     """A stage's motor after its data set (or a .eng file) and the overrides."""
 
@@ -197,8 +195,7 @@ class MotorData:
         return f"Data: motor file {self.source_file}"
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class CheckedStage:
     """One stage's checked inputs (None where the input is missing or bad)."""
 
@@ -207,8 +204,7 @@ class CheckedStage:
     airframe_oz: float  #: a lower stage's booster airframe [oz]; 0 when none
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class CheckedInputs:
     """The worksheet's inputs as checked numbers (None: missing or bad, with a problem)."""
 
@@ -234,8 +230,7 @@ class CheckedInputs:
                 and self.site_temperature_f == STANDARD_TEMPERATURE_F)
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class StageResult:
     """What (C1)/(C2) (or A1/A2 for the first stage) gave for one stage."""
 
@@ -266,8 +261,7 @@ class StageResult:
         return out
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class Results(Mapping):
     """The flight's numbers (steps 4–8).  Also a read-only mapping by field name,
     ``results["apogee_ft"]``, in this order (the ``solve --json`` keys)."""
@@ -330,8 +324,7 @@ class SolutionWarning(str):
         return {"kind": self.kind, "message": str(self)}
 
 
-@direct_init
-@dataclass(frozen=True)
+@record(frozen=True)
 class FlierCheck:
     """One of the flier's checks (:mod:`tr10tui.worksheet.flier_checks`).
 
@@ -394,7 +387,7 @@ class _StepsSlot:
         sol.__dict__["_writer"] = None
 
 
-@dataclass
+@record
 class Solution:
     """A filled-in worksheet: its problems, the eight steps, and the numbers."""
 

@@ -16,8 +16,9 @@ a filled :class:`~tr10tui.worksheet.solution.Step`; the numbers come from
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 
+from tr10tui.records import record
 from tr10tui.worksheet import format as fmt
 from tr10tui.worksheet import substituted as sub
 from tr10tui.worksheet.limits import MAX_STAGES
@@ -55,7 +56,7 @@ _W, _M, _D, _S, _T, _DELAY = (InputGroup.WEIGHTS, InputGroup.MOTOR, InputGroup.D
 _FLIGHT = (_W, _M, _D, _S, _T)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class StepSpec:
     """One step of the work area, as the report's form lays it out."""
 
@@ -149,7 +150,7 @@ def blocked_step(spec: StepSpec, reason: str, inputs: CheckedInputs | None) -> S
                 blocked=reason, depends=spec.depends)
 
 
-@dataclass
+@record
 class Work:
     """What the builders read: the checked inputs, the flight, the report's readings."""
 

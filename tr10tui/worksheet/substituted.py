@@ -18,9 +18,10 @@ checking against the paper.  No numpy here (the solver's cold start).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from tr10tui.physics.constants import C_BETA, G_FTPS2, RHO0_SLUG_FT3
+from tr10tui.records import record
 from tr10tui.worksheet import format as fmt
 
 __all__ = [
@@ -52,7 +53,7 @@ REPORT_CONSTANTS = {
 _SUB = "    "  # a definition's indent under its line (as step 1's motor lines)
 
 
-@dataclass
+@record
 class Definitions:
     """The symbols the work area has defined so far: each is defined once, where it first
     appears (the steps are built in order)."""

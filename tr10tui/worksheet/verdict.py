@@ -12,7 +12,7 @@ A8-5 should be used rather than the A8-3").
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from enum import StrEnum
 from functools import lru_cache, partial
 from typing import TYPE_CHECKING
@@ -21,6 +21,7 @@ from tr10tui.catalog import get_motor
 from tr10tui.catalog.designations import best_delay, with_delay
 from tr10tui.errors import Tr10Error
 from tr10tui.physics.scalar import coast_state
+from tr10tui.records import record
 from tr10tui.worksheet.deferred import DeferredWords
 
 if TYPE_CHECKING:
@@ -59,7 +60,7 @@ HEADLINES = {
 }
 
 
-@dataclass
+@record
 class Verdict:
     """Step 8's delay check, in words (TR-10's own phrasing where it has one)."""
 

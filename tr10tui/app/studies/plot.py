@@ -8,13 +8,12 @@ moves the one cursor every plot of the screen shares and reads it.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from textual.binding import Binding
 from textual.message import Message
 from textual_plotext import PlotextPlot
 
 from tr10tui.plots.study_curves import StudyChart, draw_bars, draw_study_chart
+from tr10tui.records import record
 
 __all__ = ["Bars", "StudyPlot"]
 
@@ -22,7 +21,7 @@ __all__ = ["Bars", "StudyPlot"]
 BIG_STEP = 5
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Bars:
     """A bar chart (Experiment 1's apogees): no cursor, round y ticks."""
 
@@ -44,7 +43,7 @@ class StudyPlot(PlotextPlot):
         Binding("end", "cursor_end(1)", "Last", show=False),
     ]
 
-    @dataclass
+    @record
     class CursorMoved(Message):
         """Move the screen's cursor ``steps`` stops (``to_end``: to the first or last)."""
 

@@ -22,7 +22,7 @@ when it opens, never at start-up.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import field
 
 from tr10tui.catalog.designations import (
     IMPULSE_CLASSES,
@@ -33,6 +33,7 @@ from tr10tui.catalog.designations import (
     with_delay,
 )
 from tr10tui.errors import CatalogError
+from tr10tui.records import record
 from tr10tui.units import OZF_PER_N
 
 __all__ = ["OPEN", "PLUGGED", "MotorRow", "Search", "current_rows", "delay_choices",
@@ -49,7 +50,7 @@ _CLASS_NAMES = {name.upper(): name for name, _ in IMPULSE_CLASSES}
 _DIAMETER = re.compile(r"(?P<mm>\d+(?:\.\d+)?)\s*(?:mm)?\Z", re.IGNORECASE)
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class MotorRow:
     """One motor of the picker's list.
 
@@ -177,7 +178,7 @@ def _report_row(motor, *, delays=None, gone=None, note=None) -> MotorRow:
 # --------------------------------------------------------------------------- the search
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Search:
     """A search, read from the words typed (:func:`parse_search`)."""
 

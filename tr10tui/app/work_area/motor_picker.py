@@ -15,8 +15,6 @@ The library's index is read when the picker opens, not at start-up.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from textual import on
 from textual.binding import Binding
 from textual.containers import Horizontal, Vertical
@@ -25,6 +23,7 @@ from textual.widgets import Button, DataTable, Input, Label, Select, Static
 from tr10tui.app.dialogs import Dialog
 from tr10tui.app.work_area import motor_list
 from tr10tui.app.work_area.motor_list import MotorRow
+from tr10tui.records import record
 from tr10tui.worksheet import display_units as units
 
 __all__ = ["DATA_SETS", "MotorPickerScreen", "Pick"]
@@ -34,7 +33,7 @@ DATA_SETS = (("current", "today's motors (the motor library)"),
              ("report", "the report's motors (TR-10's figures)"))
 
 
-@dataclass(frozen=True)
+@record(frozen=True)
 class Pick:
     """What the picker chose: the motor field's value, the stage's maker, the data set."""
 

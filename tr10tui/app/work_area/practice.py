@@ -13,7 +13,6 @@ Down go to the answer above or below (the Check and Show buttons are for the mou
 """
 
 from collections.abc import Callable
-from dataclasses import dataclass
 
 from textual import on
 from textual.binding import Binding
@@ -23,6 +22,7 @@ from textual.widgets import Button, Input, Label, Static
 
 from tr10tui.app.work_area.cached import CachedStatic
 from tr10tui.app.work_area.text import report_text
+from tr10tui.records import record
 from tr10tui.worksheet import Quantity, Solution, Step
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.model import PracticeRecord, Worksheet
@@ -193,7 +193,7 @@ class AnswerInput(Input):
 class PracticeRow(Horizontal):
     """One answer in practice mode: the label, the student's value, Check, Show, and the mark."""
 
-    @dataclass
+    @record
     class Typed(Message):
         """The student typed (or changed) the answer ``key``."""
 
@@ -205,7 +205,7 @@ class PracticeRow(Horizontal):
         def control(self) -> "PracticeRow":
             return self.row
 
-    @dataclass
+    @record
     class Checked(Message):
         """The student asked for the answer ``key`` to be marked (Enter or Check)."""
 
@@ -216,7 +216,7 @@ class PracticeRow(Horizontal):
         def control(self) -> "PracticeRow":
             return self.row
 
-    @dataclass
+    @record
     class Revealed(Message):
         """The student asked to be shown the answer ``key`` (Ctrl+R or Show)."""
 

@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import field
 
 import numpy as np
 
 from tr10tui.errors import WorksheetFileError
+from tr10tui.records import record
 
 __all__ = ["FORMATS", "FlightLog", "FlightLogError"]
 
@@ -25,7 +26,7 @@ class FlightLogError(WorksheetFileError):
         self.reason = reason
 
 
-@dataclass(frozen=True, eq=False)
+@record(frozen=True, eq=False)
 class FlightLog:
     """One altimeter log, in the report's units.
 
