@@ -10,7 +10,7 @@ from tr10tui.worksheet import sample_problem
 
 async def _steady(pilot) -> None:
     """Wait for the screen to settle, with the text cursor shown (not blinking)."""
-    await settle(pilot)  # the steps below the fold and any answer rows are mounted and drawn
+    await settle(pilot)  # the steps and any answer rows are mounted and drawn
     for entry in pilot.app.query(Input):
         entry.cursor_blink = False
     await settle(pilot)

@@ -14,6 +14,7 @@ def collector():
     gc.enable()
     yield
     startup.resume_collection()
+    startup.thaw()
     (gc.enable if was else gc.disable)()
 
 
@@ -48,3 +49,27 @@ def test_a_collector_paused_by_someone_else_stays_paused(collector):
     with startup.paused_collection():
         pass
     assert not gc.isenabled()
+
+
+def test_the_start_is_frozen_when_the_collector_resumes_and_thawed_at_the_end(collector):
+    startup.pause_collection()
+    before = gc.get_freeze_count()
+    made = [[n] for n in range(1000)]  # objects the collector tracks, made during the start
+    startup.resume_collection(freeze=True)
+    assert gc.isenabled() and gc.get_freeze_count() >= before + len(made)
+    assert not any(gc.is_tracked(m) and m in gc.get_objects(generation=2) for m in made[:3])
+    startup.thaw()
+    assert gc.get_freeze_count() == 0
+    startup.thaw()  # nothing frozen: nothing to do
+    assert gc.get_freeze_count() == 0
+
+
+async def test_the_workbook_thaws_what_it_froze_when_it_ends():
+    from tests.helpers.app import running, settle
+    from tr10tui.app import make_app
+
+    app = make_app()
+    async with running(app, (100, 30)) as pilot:
+        await settle(pilot)  # the whole work area is up: the start is frozen
+        assert gc.isenabled() and gc.get_freeze_count() > 0
+    assert gc.get_freeze_count() == 0

@@ -5,15 +5,19 @@ Run:  python tests/benchmarks/bench_app.py [--runs N] [--presses N]
 Every figure is a ratio against a bare Textual app measured in the same run, interleaved,
 because the machine is shared and absolute times vary by up to 2x from run to run.
 
-1. Cold start to the first complete frame.  Each start is a fresh interpreter, headless,
-   timed from just before the process is spawned to the first frame the app hands to its
-   driver (``App._display``) that shows the result: for the bare app its one Static, for the
-   workbook the summary with the sample problem's apogee.  The process then leaves at once
-   (``os._exit``), so interpreter teardown is not counted.  Also reported: the start to the
-   frame after the steps mounted below the fold are in the DOM ("settled").  The children
-   write and read their bytecode under a private ``PYTHONPYCACHEPREFIX`` (warmed by one start
-   of each first), so ``PYTHONDONTWRITEBYTECODE=1`` in the environment does not make every
-   start compile the sources again.
+1. Cold start to the first complete frame, at 100x30 (one column) and 120x40 (two panes).
+   Each start is a fresh interpreter, headless, timed from just before the process is
+   spawned to the first frame the app hands its driver (``App._display``) whose whole
+   screen reads as the screen the app settles on: nothing still to come, not the footer's
+   keys, not an input group, not a scroll bar's thumb.  For the bare app that is its one
+   Static.  The child leaves (``os._exit``) once the app has been quiet for a while, so
+   interpreter teardown is not counted.  Also reported: the first frame of any kind, and
+   the first with step 8 in the DOM.  (Until December 2026 this benchmark took the first
+   frame with the summary's apogee as the complete one: it was not, as the footer and the
+   inputs below the motors came in later frames.)  The children write and read their
+   bytecode under a private ``PYTHONPYCACHEPREFIX`` (warmed by one start of each first), so
+   ``PYTHONDONTWRITEBYTECODE=1`` in the environment does not make every start compile the
+   sources again, and they see an empty user motor folder.
 2. Keystroke to updated apogee, in a pilot run (``App.run_test``): a Key event is posted to
    the app as the terminal driver posts it, for a key in the empty-weight field; timed until
    the summary holds the new apogee ("key → DOM"), and until the first frame with it is handed
@@ -36,23 +40,48 @@ from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
 
-# Both children install the same hook on App._display before anything else runs.
+# Both children install the same hook on App._display before anything else runs.  Each
+# frame the app hands its driver is timed, and the whole screen it leaves is read as text
+# (the compositor's full render: what a terminal would show).  Reading it takes a few
+# milliseconds, which delay everything after: that time is measured and taken off every
+# later timestamp.  Once the app has been quiet for QUIET seconds after SETTLED holds, the
+# child prints the start time, the time of the first frame whose screen reads as the last
+# frame's (the first complete frame: nothing still to come on screen), the time of the
+# first frame where SETTLED held, and the time of the first frame at all.
 _HOOK = """
-import os, sys, time
+import os, sys, time, asyncio
 from textual.app import App
 
+QUIET = 0.4
 _display = App._display
-_seen = {"first": None}
+_frames = []  # (time, screen text, settled)
+_overhead = [0.0]
+
+def _screen_text(app):
+    update = app.screen._compositor.render_update(full=True)
+    return "\\n".join("".join(seg.text for seg in strip) for strip in update.strips)
 
 def _timed_display(self, screen, renderable):
     _display(self, screen, renderable)
     if renderable is None:
         return
-    if _seen["first"] is None and FIRST(self):
-        _seen["first"] = time.time()
-    if _seen["first"] is not None and SETTLED(self):
-        print(_seen["first"], time.time(), flush=True)
-        os._exit(0)
+    now = time.time()
+    t0 = time.perf_counter()
+    _frames.append((now - _overhead[0], _screen_text(self), bool(SETTLED(self))))
+    if len(_frames) == 1:
+        asyncio.get_running_loop().create_task(_watch(self))
+    _overhead[0] += time.perf_counter() - t0
+
+async def _watch(app):
+    while True:
+        await asyncio.sleep(0.05)
+        if _frames and any(f[2] for f in _frames) and time.time() - _overhead[0] - _frames[-1][0] > QUIET:
+            break
+    last = _frames[-1][1]
+    complete = next(t for t, text, _ in _frames if text == last)
+    settled = next(t for t, _, s in _frames if s)
+    print(complete, settled, _frames[0][0], len(_frames), flush=True)
+    os._exit(0)
 
 App._display = _timed_display
 """
@@ -60,65 +89,66 @@ App._display = _timed_display
 _BARE = _HOOK + """
 from textual.widgets import Static
 
-def FIRST(app):
+def SETTLED(app):
     return bool(app.screen.query("#hello"))
-
-SETTLED = FIRST
 
 class Bare(App):
     def compose(self):
         yield Static("Hello", id="hello")
 
-Bare().run(headless=True, size=(100, 30))
+Bare().run(headless=True, size=SIZE)
 """
 
 _WORKBOOK = _HOOK + """
 from tr10tui.app import make_app
 
-def FIRST(app):
-    found = app.screen.query("#summary-numbers")
-    return bool(found) and "Apogee 550 ft" in str(found.first().render())
-
 def SETTLED(app):
     return bool(app.screen.query("#verdict"))  # step 8, the last one mounted
 
-make_app().run(headless=True, size=(100, 30))
+make_app().run(headless=True, size=SIZE)
 """
 
+#: The terminal sizes the start is timed at: one column, and two panes.
+SIZES = ((100, 30), (120, 40))
 
-def _env(cache: str) -> dict:
+
+def _env(cache: str, motors: str) -> dict:
     env = dict(os.environ)
     env.pop("PYTHONDONTWRITEBYTECODE", None)
     env["PYTHONPYCACHEPREFIX"] = cache
     env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
+    env["TR10TUI_MOTOR_DIR"] = motors  # an empty motor folder: the same start everywhere
     return env
 
 
-def _start(code: str, env: dict) -> tuple[float, float]:
-    """(spawn → first complete frame, spawn → settled frame) of a fresh interpreter [s]."""
+def _start(code: str, env: dict, size: tuple[int, int]) -> dict:
+    """Spawn → (first complete frame, settled frame, first frame) of a fresh interpreter [s]."""
     t0 = time.time()
-    out = subprocess.run([sys.executable, "-c", code], cwd=REPO, env=env, capture_output=True,
-                         text=True, timeout=60)
+    out = subprocess.run([sys.executable, "-c", code.replace("SIZE", repr(size))], cwd=REPO,
+                         env=env, capture_output=True, text=True, timeout=60)
     if out.returncode:
         raise RuntimeError(out.stderr)
-    first, settled = (float(x) for x in out.stdout.split())
-    return first - t0, settled - t0
+    complete, settled, first, frames = out.stdout.split()
+    return {"complete": float(complete) - t0, "settled": float(settled) - t0,
+            "first": float(first) - t0, "frames": int(frames)}
 
 
-def cold_start(runs: int = 9) -> dict:
-    with tempfile.TemporaryDirectory(prefix="tr10-bench-pyc-") as cache:
-        env = _env(cache)
-        _start(_BARE, env), _start(_WORKBOOK, env)  # write the .pyc files
-        bare, workbook, settled = [], [], []
+def cold_start(runs: int = 9, size: tuple[int, int] = SIZES[0]) -> dict:
+    with (tempfile.TemporaryDirectory(prefix="tr10-bench-pyc-") as cache,
+          tempfile.TemporaryDirectory(prefix="tr10-bench-motors-") as motors):
+        env = _env(cache, motors)
+        _start(_BARE, env, size), _start(_WORKBOOK, env, size)  # write the .pyc files
+        bare, workbook = [], []
         for _ in range(runs):
-            bare.append(_start(_BARE, env)[0])
-            first, done = _start(_WORKBOOK, env)
-            workbook.append(first)
-            settled.append(done)
-    b, w, s = (statistics.median(x) for x in (bare, workbook, settled))
-    ratios = [wi / bi for wi, bi in zip(workbook, bare, strict=True)]
-    return {"bare_s": b, "workbook_s": w, "settled_s": s, "ratio": w / b,
-            "ratio_min": min(ratios), "ratio_settled": s / b, "runs": runs}
+            bare.append(_start(_BARE, env, size))
+            workbook.append(_start(_WORKBOOK, env, size))
+    b = statistics.median(r["complete"] for r in bare)
+    out = {"bare_s": b, "runs": runs, "size": size}
+    for key in ("complete", "settled", "first"):
+        out[f"workbook_{key}_s"] = w = statistics.median(r[key] for r in workbook)
+        out[f"ratio_{key}"] = w / b
+    out["ratio_min"] = min(w["complete"] / b_["complete"] for w, b_ in zip(workbook, bare, strict=True))
+    return out
 
 
 class _Frames:
@@ -227,13 +257,15 @@ def keystroke(presses: int = 50, rounds: int = 4) -> dict:
 
 
 def _print_cold(c: dict) -> None:
-    print(f"cold start to the first complete frame (median of {c['runs']} fresh interpreters, "
-          "alternating):")
-    print(f"  bare Textual app, one Static:    {c['bare_s'] * 1000:6.0f} ms")
-    print(f"  tr10tui workbook, first frame:   {c['workbook_s'] * 1000:6.0f} ms   "
-          f"ratio {c['ratio']:.2f} (min of pairs {c['ratio_min']:.2f})")
-    print(f"  tr10tui workbook, steps mounted: {c['settled_s'] * 1000:6.0f} ms   "
-          f"ratio {c['ratio_settled']:.2f}")
+    w, h = c["size"]
+    print(f"cold start at {w}x{h} (median of {c['runs']} fresh interpreters, alternating):")
+    print(f"  bare Textual app, one Static:          {c['bare_s'] * 1000:6.0f} ms")
+    print(f"  workbook, first complete frame:        {c['workbook_complete_s'] * 1000:6.0f} ms"
+          f"   ratio {c['ratio_complete']:.2f} (min of pairs {c['ratio_min']:.2f})")
+    print(f"  workbook, first frame of any kind:     {c['workbook_first_s'] * 1000:6.0f} ms"
+          f"   ratio {c['ratio_first']:.2f}")
+    print(f"  workbook, step 8 in the DOM:           {c['workbook_settled_s'] * 1000:6.0f} ms"
+          f"   ratio {c['ratio_settled']:.2f}")
 
 
 def _print_keys(k: dict) -> None:
@@ -264,6 +296,7 @@ if __name__ == "__main__":
         return int(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
 
     if "--keys-only" not in sys.argv:
-        _print_cold(cold_start(_arg("--runs", 9)))
+        for size in SIZES:
+            _print_cold(cold_start(_arg("--runs", 9), size))
     if "--cold-only" not in sys.argv:
         _print_keys(keystroke(_arg("--presses", 50), _arg("--rounds", 4)))

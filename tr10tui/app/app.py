@@ -21,7 +21,7 @@ from textual.worker import Worker
 from tr10tui.app.commands import ExamplesProvider
 from tr10tui.app.file_actions import FileActions
 from tr10tui.app.session import Session
-from tr10tui.app.startup import pause_collection, resume_collection
+from tr10tui.app.startup import pause_collection, resume_collection, thaw
 from tr10tui.app.work_area.screen import WorkAreaScreen
 from tr10tui.records import record
 from tr10tui.textsafe import visible
@@ -147,6 +147,7 @@ class WorkbookApp(App[int]):
 
     def on_unmount(self) -> None:
         resume_collection()
+        thaw()  # what the start froze can be collected again
 
     def on_mount(self) -> None:
         # The user's motor folder is scanned once the whole work area is on screen (the

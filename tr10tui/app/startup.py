@@ -7,11 +7,17 @@ looking for garbage that is not there: about 40 ms of CPU before the first frame
 for a bare Textual app (measured with ``gc.callbacks``; /work/shared/performance.md §3 and
 tests/benchmarks/bench_app.py measure the start).  So the collector is paused while the app
 is imported and made (:func:`paused_collection`, in :func:`tr10tui.app.make_app`) and from
-the app's Load event until the whole work area is on screen, the frame after the steps
-below the fold mounted (:func:`pause_collection`, :func:`resume_collection`, called by the
+the app's Load event until the whole work area is on screen, just after its first frame
+(:func:`pause_collection`, :func:`resume_collection`, called by the
 app and the work area; the app resumes it on unmounting too, should it quit before); it
-runs as usual from then on, and collects whatever the start left.  Nothing is frozen or
-lost: only delayed.
+runs as usual from then on.
+
+When the work area is up, the objects the start made are frozen (:func:`gc.freeze`) as the
+collector resumes: they live as long as the app, so no later collection need look at them
+again.  Otherwise the first full collection after the start looked through all 86,000 of
+them (~25 ms, delaying the first complete frame).  The cost is the start's own garbage,
+some 2,600 objects (a few hundred kB), kept until the app ends: the app thaws them then
+(:func:`thaw`), so a process that runs the workbook again (the tests) loses nothing.
 
 A collector paused by someone else (``gc.isenabled()`` false) is left as it is.
 """
@@ -20,6 +26,7 @@ import gc
 from contextlib import contextmanager
 
 _paused = False
+_frozen = False
 
 
 def pause_collection() -> None:
@@ -30,12 +37,24 @@ def pause_collection() -> None:
         _paused = True
 
 
-def resume_collection() -> None:
-    """Let the collector run again, if :func:`pause_collection` paused it (else nothing)."""
-    global _paused
+def resume_collection(*, freeze: bool = False) -> None:
+    """Let the collector run again, if :func:`pause_collection` paused it (else nothing);
+    ``freeze``: leave every object made so far out of all later collections."""
+    global _paused, _frozen
     if _paused:
         _paused = False
+        if freeze:
+            gc.freeze()
+            _frozen = True
         gc.enable()
+
+
+def thaw() -> None:
+    """Let the collector look at the objects :func:`resume_collection` froze (else nothing)."""
+    global _frozen
+    if _frozen:
+        _frozen = False
+        gc.unfreeze()
 
 
 @contextmanager

@@ -35,10 +35,13 @@ from __future__ import annotations
 import os
 import stat
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from tr10tui.catalog.eng import EngFileError, EngMotor
 from tr10tui.catalog.motor_limits import MAX_MOTOR_FILE_BYTES, read_regular_bytes
 from tr10tui.textsafe import visible
+
+if TYPE_CHECKING:
+    from tr10tui.catalog.eng import EngMotor
 
 __all__ = ["ENV_VAR", "MAX_FILE_BYTES", "MAX_FILES", "MAX_TOTAL_BYTES", "scan_user_motors",
            "user_motor_dir"]
@@ -142,8 +145,6 @@ def scan_user_motors(folder=None) -> tuple[list[tuple[Path, EngMotor]], list[str
     files and :data:`MAX_TOTAL_BYTES` bytes are read (:data:`MAX_FILE_BYTES`
     each), and at most :data:`MAX_ENTRIES` folder entries looked at.
     """
-    from tr10tui.catalog.motorfile import parse_motor_bytes
-
     folder = user_motor_dir() if folder is None else Path(os.fspath(folder)).expanduser()
     motors: list[tuple[Path, EngMotor]] = []
     errors: list[str] = []
@@ -159,6 +160,11 @@ def scan_user_motors(folder=None) -> tuple[list[tuple[Path, EngMotor]], list[str
     if cut:
         errors.append(f"{_name(folder)}: holds more than {MAX_ENTRIES:,} entries; only the first "
                       f"{MAX_ENTRIES:,} were looked at")
+    if not files:  # nothing to read: the readers (and numpy) are not loaded
+        return motors, errors
+    from tr10tui.catalog.eng import EngFileError
+    from tr10tui.catalog.motorfile import parse_motor_bytes
+
     folder_real = os.path.realpath(folder)
     total = 0
     for count, path in enumerate(files):

@@ -30,15 +30,18 @@ class CachedStatic(StyledWhenMounted, Static):
     Empty, it takes no room (``hide_empty``) or one blank line.
     """
 
-    def __init__(self, *args, hide_empty: bool = True, **kwargs):
-        super().__init__(*args, **kwargs)
-        self._shown = object()
+    def __init__(self, content: Content | str = "", *args, hide_empty: bool = True, **kwargs):
+        super().__init__(content, *args, **kwargs)
+        # What it was made with counts as shown: showing it again costs nothing.
+        self._shown = _key(content)
         self._shape: int | None = None
         self._hide_empty = hide_empty
+        if hide_empty and not (content.plain if isinstance(content, Content) else content):
+            self.display = False
 
     def show(self, content: Content | str) -> None:
         plain = content.plain if isinstance(content, Content) else content
-        key = plain + repr(content.spans) if isinstance(content, Content) else content
+        key = _key(content)
         if key == self._shown:
             return
         self._shown = key
@@ -55,6 +58,11 @@ class CachedStatic(StyledWhenMounted, Static):
         self.update(content, layout=not same_size)
         if self._hide_empty:
             self.display = bool(plain)
+
+
+def _key(content: Content | str) -> str:
+    """What tells two contents apart: the text, and for a Content its styles too."""
+    return content.plain + repr(content.spans) if isinstance(content, Content) else content
 
 
 class PlainButton(StyledWhenMounted, Button):

@@ -71,9 +71,12 @@ class KeysFooter(Footer):
     # ------------------------------------------------------------------ showing them
 
     def compose(self):
-        if not self._bindings_ready:
-            return
+        # The keys from the start (Textual's footer waits for the screen's first bindings
+        # signal, at its first idle: its keys came a frame or two after the rest).
+        self._bindings_ready = True
         active = self.screen.active_bindings
+        if self._shown is None:
+            self._shown = self._state()
         # "-compact" from the start: a FooterKey sets it on itself as it mounts (compact is
         # its default), and a class set then styles the key and its parts again.
         for binding, enabled, tooltip in self.fitting(active):

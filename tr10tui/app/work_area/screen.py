@@ -12,10 +12,12 @@ summary stays in view above them at every size.
 
 What a keystroke costs is kept small: the field calls :meth:`WorkAreaScreen.field_typed`
 directly, the summary and the fields' problems are shown at once, and the steps (and the
-figure pane) after the next frame (a burst of keys is solved once a frame).  Only the
-rocket's and the motors' inputs are mounted before the first frame; the add-stage button,
-the drag and site inputs and the steps follow right after, and then the user's motor
-folder is scanned.  Widgets are styled once, as they mount (cached.StyledWhenMounted).
+figure pane) after the next frame (a burst of keys is solved once a frame).  The whole
+work area is mounted before the first frame, each step made with what it shows: the first
+frame is the complete one (mounting the part below the fold after it cost a second round
+of layout, and the frame that shows the screen as it stays came some 150 ms later).  Then
+the user's motor folder is scanned.  Widgets are styled once, as they mount
+(cached.StyledWhenMounted).
 """
 
 from pathlib import Path
@@ -83,7 +85,7 @@ class WorkAreaScreen(Screen):
         self._editors: list[StageEditor] = []
         self._steps_due = False
         self._resumed = False
-        self._below_fold_mounted = False
+        self._first_frame_shown = False
         #: The figure pane (from 160 columns), made the first time the screen is that wide.
         self._figure_pane = None
         self._figure_timer = None
@@ -128,7 +130,8 @@ class WorkAreaScreen(Screen):
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
         parts = {"rocket": rocket,
-                 "motors": (Vertical(*self._editors, id="stages"),),
+                 "motors": (Vertical(*self._editors, id="stages"), self._add_stage,
+                            self._other_problems),
                  "drag": (*drag, self._drag_note), "site": site}
         self._groups = {name: InputGroup(step, heading, *parts[name], id=f"{name}-inputs")
                         for name, step, heading in text.INPUT_GROUPS}
@@ -140,10 +143,9 @@ class WorkAreaScreen(Screen):
         yield Header(icon="▲")
         yield self._summary
         with ScrollableContainer(id="work-area"):
-            # Below the fold: the drag and site inputs and the steps (_mount_below_fold).
-            yield VerticalScroll(self._groups["rocket"], self._groups["motors"], id="inputs",
+            yield VerticalScroll(*self._groups.values(), id="inputs", can_focus=False)
+            yield VerticalScroll(*(self._views[n] for n in STEP_NUMBERS), id="steps",
                                  can_focus=False)
-            yield VerticalScroll(id="steps", can_focus=False)
         yield KeysFooter()
 
     def _stage_editors(self) -> list[StageEditor]:
@@ -154,7 +156,7 @@ class WorkAreaScreen(Screen):
         self.watch(self.app, "unit_system", self._units_changed, init=False)
         self._fill_tube_placeholder()
         self.show_solution()
-        self.call_after_refresh(self._mount_below_fold)
+        self.call_after_refresh(self._after_first_frame)
 
     def on_screen_resume(self, event: events.ScreenResume) -> None:
         # Textual styles every widget again when a screen comes to the front.  The first
@@ -164,18 +166,10 @@ class WorkAreaScreen(Screen):
             self._resumed = True
             event.refresh_styles = False
 
-    async def _mount_below_fold(self) -> None:
-        """The drag and site inputs and the steps, mounted after the first frame (each step
-        draws itself on mount); the figure pane too when the screen is that wide."""
-        # All at once: one round of mounting and one layout, not three.  The add-stage
-        # button too: the first Button brings Button's 57 rules to parse and match.
-        below = self._groups["motors"].mount_all([self._add_stage, self._other_problems])
-        inputs = self.query_one("#inputs").mount_all([self._groups["drag"], self._groups["site"]])
-        steps = self.query_one("#steps").mount_all([self._views[n] for n in STEP_NUMBERS])
-        await below
-        await inputs
-        await steps
-        self._below_fold_mounted = True
+    async def _after_first_frame(self) -> None:
+        """The figure pane when the screen is that wide, the focus on the rocket's name, and
+        then the rest of the start (:meth:`_started`)."""
+        self._first_frame_shown = True
         self.call_after_refresh(self._started)
         if self.layout_mode == WIDER:
             await self._mount_figure_pane()
@@ -186,7 +180,7 @@ class WorkAreaScreen(Screen):
         """The whole work area is on screen: the garbage collector runs again (it waited,
         tr10tui.app.startup), and the user's motor folder is scanned (it reads .eng files
         with numpy): its motors join the motor fields' lists, a bad file is said in words."""
-        resume_collection()
+        resume_collection(freeze=True)
         found = user_motors()
         for problem in found.problems:  # a bad file in the motor folder: say so, carry on
             self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
@@ -202,7 +196,7 @@ class WorkAreaScreen(Screen):
     async def watch_layout_mode(self, old: str, new: str) -> None:
         for name in ("-wide", "-wider"):
             self.set_class(name in CLASSES[new], name)
-        if new == WIDER and self._figure_pane is None and self._below_fold_mounted:
+        if new == WIDER and self._figure_pane is None and self._first_frame_shown:
             await self._mount_figure_pane()
         elif new == WIDER:
             self._show_figure()

@@ -1,8 +1,8 @@
 """One numbered step of the work area: heading and formula, its inputs, the worked lines,
 the results (or, in practice mode, a row for each answer), and step 8's delay verdict.
 
-The screen pushes each step in with :meth:`StepView.show`; a view not mounted yet (one
-below the fold, mounted after the first frame) keeps the last one and draws it on mount.
+The screen pushes each step in with :meth:`StepView.show`; a view not mounted yet keeps the
+last one, and makes its parts with it (so they are laid out once, drawn).
 """
 
 from textual.containers import Vertical
@@ -39,19 +39,22 @@ class StepView(Vertical):
         self._parts: dict[str, CachedStatic] = {}
 
     def compose(self):
-        self._parts = {
-            "head": CachedStatic(text.head(self.number, text.step_name(self.number), None, ""),
-                                 classes="step-head"),
-            "lines": CachedStatic("", classes="step-lines"),
-            "results": CachedStatic("", classes="step-results"),
-        }
+        # Made with what they show (the step pushed in before mounting): drawn in the same
+        # layout as they are mounted, not in a second one after.
+        shown, kind = (self._contents(*self._step) if self._step is not None else
+                       ({"head": text.head(self.number, text.step_name(self.number), None, ""),
+                         "lines": "", "results": "", "verdict": ""}, None))
+        self._parts = {name: CachedStatic(shown[name], classes=f"step-{name}")
+                       for name in ("head", "lines", "results")}
         yield self._parts["head"]
         if self.inputs:
             yield Vertical(*self.inputs, classes="step-inputs")
         yield self._parts["lines"]
         yield self._parts["results"]
         if self.number == "8":
-            self._parts["verdict"] = CachedStatic("", id="verdict", classes="verdict")
+            self._parts["verdict"] = CachedStatic(
+                shown["verdict"], id="verdict",
+                classes="verdict" + (f" -{kind}" if kind is not None else ""))
             yield self._parts["verdict"]
 
     def on_mount(self) -> None:
@@ -69,26 +72,33 @@ class StepView(Vertical):
         if self._drawn:
             self._draw(step, system, practice)
 
-    def _draw(self, step: Step, system: str, practice: Practice) -> None:
-        practising = practice.on
+    def _contents(self, step: Step, system: str, practice: Practice) -> tuple[dict, str | None]:
+        """What the head, lines, results and (step 8) verdict show, and the verdict's kind."""
         # In practice mode a step's lines quote the results of the steps before it (step 7
         # is S_B + S_C): they show once it and every step before it are answered.
+        practising = practice.on
         worked = not practising or practice.working_shown(step.number)
-        self.part("head").show(text.head(step.number, step.name, step.figure, step.formula))
+        shown = {"head": text.head(step.number, step.name, step.figure, step.formula)}
         if step.blocked:
-            self.part("lines").show("")
-            self.part("results").show(text.blocked(step, system))
+            shown["lines"], shown["results"] = "", text.blocked(step, system)
         else:
-            self.part("lines").show(text.worked(step, system) if worked else "")
-            self.part("results").show(text.results(step, system) if not practising else "")
+            shown["lines"] = text.worked(step, system) if worked else ""
+            shown["results"] = text.results(step, system) if not practising else ""
+        v = step.verdict if self.number == "8" and worked and not step.blocked else None
+        shown["verdict"] = text.verdict_text(v, system) if v else ""
+        return shown, (v.kind if v is not None else None)
+
+    def _draw(self, step: Step, system: str, practice: Practice) -> None:
+        shown, kind = self._contents(step, system, practice)
+        for name in ("head", "lines", "results"):
+            self.part(name).show(shown[name])
         if self.number == "8":
             verdict = self.part("verdict")
-            v = step.verdict if worked and not step.blocked else None
-            verdict.show(text.verdict_text(v, system) if v else "")
-            for kind in VERDICT_KINDS:
-                verdict.set_class(v is not None and v.kind == kind, f"-{kind}")
-        self.set_class(practising, "-practice")
-        if practising:
+            verdict.show(shown["verdict"])
+            for each in VERDICT_KINDS:
+                verdict.set_class(kind == each, f"-{each}")
+        self.set_class(practice.on, "-practice")
+        if practice.on:
             self._show_answers(step, system, practice)
         elif self._rows_box is not None:
             self._rows_box.remove()
