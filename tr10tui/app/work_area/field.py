@@ -77,8 +77,6 @@ class Field(StyledWhenMounted, Widget):
     Lines too long for their column wrap, and the field grows to the taller column.
     """
 
-    COMPONENT_CLASSES = {"field--label", "field--unit", "field--info"}
-
     #: The narrowest hint column worth having: below it the hint goes under the control.
     MIN_INFO_WIDTH = 12
 
@@ -116,6 +114,12 @@ class Field(StyledWhenMounted, Widget):
         if message != self._problem:
             self._problem = message
             self.set_class(message is not None, "-bad")
+            self._changed()
+
+    def set_unused(self, unused: bool) -> None:
+        """Mark the field as not used (dimmed, its hint in the warning colour), or not."""
+        if unused != self.has_class("-unused"):
+            self.set_class(unused, "-unused")
             self._changed()
 
     def set_unit(self, text: str) -> None:
@@ -166,13 +170,25 @@ class Field(StyledWhenMounted, Widget):
         self._height = self._lines_needed(width) if width else 0
         return max(self._height, super().get_content_height(container, viewport, width))
 
+    def _styles(self) -> dict[str, str]:
+        """The label's, unit's and hint's styles: a problem in the error colour, a field not
+        used dimmed with its hint in the warning colour.  Theme variables, not component
+        classes: each of those would be styled as a node of its own, three per field.  The
+        field's own colour (work_area.tcss) is the hint's: $text-muted is a blend with the
+        background, which the CSS knows and a Content style does not."""
+        if self.has_class("-bad"):
+            return {"label": "$text-error bold", "unit": "$foreground", "info": "$text-error bold"}
+        if self.has_class("-unused"):
+            return {"label": "$foreground dim", "unit": "$foreground", "info": "$text-warning"}
+        return {"label": "$foreground", "unit": "$foreground", "info": ""}
+
     def render(self) -> Content:
         width = self.content_region.width
         if not width:
             return Content("")
         label_w, control_w, unit_w, _ = self._columns(width)
         label, info, below = self._wrapped(width)
-        style = {name: self.get_visual_style(f"field--{name}") for name in ("label", "unit", "info")}
+        style = self._styles()
         top = max(1, len(label))
         lines = []
         for row in range(top + len(info) if below else max(top, len(info))):

@@ -257,7 +257,7 @@ class WorkAreaScreen(Screen):
         hints = text.drag_hints(typed, tube.name if tube is not None else None)
         for f in (self._cd, self._cda, self._tube_field, self._diameter):
             f.set_hint(hints[f.path])
-            f.set_class(typed and f is not self._cda, "-unused")
+            f.set_unused(typed and f is not self._cda)
         self._drag_note.show(text.CDA_TYPED_NOTE if typed else "")
 
     def _show_problems(self) -> None:
