@@ -12,7 +12,7 @@ from textual.containers import ScrollableContainer
 from textual.widgets import Button, Static
 from textual.widgets._footer import FooterKey
 
-from tests.helpers.app import field_columns, running, settle, summary, type_into, until
+from tests.helpers.app import field_columns, results, running, settle, summary, type_into, until
 from tests.helpers.paths import ROOT
 from tr10tui.app import make_app
 from tr10tui.app.work_area.field import Field
@@ -206,7 +206,7 @@ async def test_a_typed_cda_leaves_c_d_unused_and_the_figure_pane_follows_the_foc
         assert not screen.query_one("#drag-note").display
         # C_DA = C_D·πd²/4 with the BT-20's 0.736 in (TR-10 Figure 2), worked out here.
         assert f"C_DA = {0.5 * math.pi * 0.736 ** 2 / 4:.3f} in²" in \
-            screen.query_one("#step-2 .step-results").render().plain
+            results(app, "2")
         assert apogee_ft() > typed  # less drag than the typed 0.33 in²: higher
 
         # The figure pane: not made below 160 columns; from 160, the focused step's figure.

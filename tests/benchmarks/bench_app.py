@@ -232,7 +232,7 @@ async def _keystrokes(presses: int, rounds: int) -> dict:
         for name in ("bare", "workbook"):
             app = _bare_app() if name == "bare" else make_app()
             entry, shown, rest = (("#entry", "#echo", None) if name == "bare" else
-                                  ("#empty-weight", "#summary-numbers", "#step-7 .step-results"))
+                                  ("#empty-weight", "#summary-numbers", "#step-7 .step-text"))
             async with app.run_test(size=(100, 30)) as pilot:
                 await pilot.pause()
                 await _press_block(app, pilot, entry, shown, presses, *times[name], rest)

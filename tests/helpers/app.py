@@ -129,11 +129,7 @@ def shown(app, selector: str) -> str:
 def step_text(app, number: str) -> str:
     """Everything step ``number`` shows: heading, formula, lines, results, blocked reason."""
     view = app.query_one("#step-" + number.replace(".", "-"))
-    parts = []
-    for name in ("head", "lines", "results"):
-        widget = view.query_one(f".step-{name}")
-        if widget.display:
-            parts.append(text(widget))
+    parts = [text(view.query_one(".step-text"))]
     if number == "8":
         verdict = view.query_one("#verdict")
         if verdict.display:
@@ -142,8 +138,12 @@ def step_text(app, number: str) -> str:
 
 
 def results(app, number: str) -> str:
+    """The results of step ``number`` (or why it is blocked), as the step shows them."""
     view = app.query_one("#step-" + number.replace(".", "-"))
-    return text(view.query_one(".step-results"))
+    part = view.shown["results"]
+    shown = part if isinstance(part, str) else part.plain
+    assert shown in text(view.query_one(".step-text"))  # drawn, not only kept
+    return shown
 
 
 def summary(app) -> str:

@@ -1,11 +1,11 @@
-"""One numbered step of the work area: heading and formula, its inputs, the worked lines,
-the results (or, in practice mode, a row for each answer), and step 8's delay verdict.
+"""One numbered step of the work area: heading and formula, the worked lines, the results (or, in practice mode, a row for each answer), and step 8's delay verdict.
 
 The screen pushes each step in with :meth:`StepView.show`; a view not mounted yet keeps the
 last one, and makes its parts with it (so they are laid out once, drawn).
 """
 
 from textual.containers import Vertical
+from textual.content import Content
 
 from tr10tui.app.work_area import text
 from tr10tui.app.work_area.cached import CachedStatic
@@ -19,52 +19,54 @@ VERDICT_KINDS = tuple(kind.value for kind in VerdictKind)
 
 
 class StepView(Vertical):
-    """One numbered step: heading and formula, its inputs, the substituted lines, the results.
+    """One numbered step: heading and formula, the substituted lines, the results.
 
+    The three are one text (:attr:`shown` keeps each part as last drawn): one widget to
+    style, lay out and paint, not three; step 8 has its verdict in a box of its own below.
     In practice mode the results give way to answer rows (:class:`PracticeRow`).
     """
 
-    def __init__(self, number: str, *inputs, id: str | None = None):
+    #: The parts of the step's text, in order.
+    PARTS = ("head", "lines", "results")
+
+    def __init__(self, number: str, *, id: str | None = None):
         super().__init__(id=id or "step-" + number.replace(".", "-"), classes="step")
-        # A step with no inputs of its own (4-8) still takes the focus, so that
-        # Tab reaches it and F7 opens the figure it reads.
-        self.can_focus = not inputs
+        # Every step takes the focus, so that Tab reaches it and F7 opens the figure it reads.
+        self.can_focus = True
         self.number = number
-        self.inputs = inputs
         self.practice_keys: tuple = ()
         self._step: tuple[Step, str, Practice] | None = None
         self._drawn = False
         self._rows: list[PracticeRow] = []
         self._rows_box: Vertical | None = None
-        self._parts: dict[str, CachedStatic] = {}
+        #: The head, lines, results and (step 8) verdict as last drawn ('' for none).
+        self.shown: dict[str, Content | str] = {}
+        self._text: CachedStatic | None = None
+        self._verdict: CachedStatic | None = None
 
     def compose(self):
-        # Made with what they show (the step pushed in before mounting): drawn in the same
-        # layout as they are mounted, not in a second one after.
-        shown, kind = (self._contents(*self._step) if self._step is not None else
-                       ({"head": text.head(self.number, text.step_name(self.number), None, ""),
-                         "lines": "", "results": "", "verdict": ""}, None))
-        self._parts = {name: CachedStatic(shown[name], classes=f"step-{name}")
-                       for name in ("head", "lines", "results")}
-        yield self._parts["head"]
-        if self.inputs:
-            yield Vertical(*self.inputs, classes="step-inputs")
-        yield self._parts["lines"]
-        yield self._parts["results"]
+        # Made with what it shows (the step pushed in before mounting): drawn in the same
+        # layout as it is mounted, not in a second one after.
+        self.shown, kind = (self._contents(*self._step) if self._step is not None else
+                            ({"head": text.head(self.number, text.step_name(self.number), None,
+                                                ""), "lines": "", "results": "", "verdict": ""},
+                             None))
+        self._text = CachedStatic(self._joined(), classes="step-text")
+        yield self._text
         if self.number == "8":
-            self._parts["verdict"] = CachedStatic(
-                shown["verdict"], id="verdict",
+            self._verdict = CachedStatic(
+                self.shown["verdict"], id="verdict",
                 classes="verdict" + (f" -{kind}" if kind is not None else ""))
-            yield self._parts["verdict"]
+            yield self._verdict
+
+    def _joined(self) -> Content:
+        return Content("\n").join(Content(part) if isinstance(part, str) else part
+                                   for part in (self.shown[name] for name in self.PARTS) if part)
 
     def on_mount(self) -> None:
         self._drawn = True
         if self._step is not None:
             self._draw(*self._step)
-
-    def part(self, name: str) -> CachedStatic:
-        """The head, lines, results or (step 8) verdict of the step."""
-        return self._parts[name]
 
     def show(self, step: Step, system: str, practice: Practice) -> None:
         """Show ``step`` (in ``system``'s units; ``practice.on``: practice mode)."""
@@ -89,14 +91,12 @@ class StepView(Vertical):
         return shown, (v.kind if v is not None else None)
 
     def _draw(self, step: Step, system: str, practice: Practice) -> None:
-        shown, kind = self._contents(step, system, practice)
-        for name in ("head", "lines", "results"):
-            self.part(name).show(shown[name])
-        if self.number == "8":
-            verdict = self.part("verdict")
-            verdict.show(shown["verdict"])
+        self.shown, kind = self._contents(step, system, practice)
+        self._text.show(self._joined())
+        if self._verdict is not None:
+            self._verdict.show(self.shown["verdict"])
             for each in VERDICT_KINDS:
-                verdict.set_class(kind == each, f"-{each}")
+                self._verdict.set_class(kind == each, f"-{each}")
         self.set_class(practice.on, "-practice")
         if practice.on:
             self._show_answers(step, system, practice)
@@ -115,7 +115,7 @@ class StepView(Vertical):
                                       practice.mark(step.number, q, system))
                           for q in questions]
             self._rows_box = Vertical(*self._rows, classes="step-practice")
-            self.mount(self._rows_box, after=self.part("results"))
+            self.mount(self._rows_box, after=self._text)
             return
         by_key = {q.key: q for q in step.results}
         for row in self._rows:
