@@ -27,7 +27,7 @@ from textual.containers import ScrollableContainer, Vertical, VerticalScroll
 from textual.message import Message
 from textual.reactive import var
 from textual.screen import Screen
-from textual.widgets import Button, Header, Select
+from textual.widgets import Button, Select
 
 from tr10tui.app.session import Session
 from tr10tui.app.startup import resume_collection
@@ -50,6 +50,7 @@ from tr10tui.app.work_area.practice import Practice, PracticeRow, focus_answer
 from tr10tui.app.work_area.stage_editor import StageEditor
 from tr10tui.app.work_area.step_view import StepView
 from tr10tui.app.work_area.summary import Summary
+from tr10tui.app.work_area.title_bar import TitleBar
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import fields
 from tr10tui.worksheet.limits import DEFAULT_ROD_LENGTH_FT
@@ -140,7 +141,7 @@ class WorkAreaScreen(Screen):
         # set later styles every widget again).
         self.set_reactive(WorkAreaScreen.layout_mode, layout_for(self.app.size.width))
         self.add_class(*CLASSES[self.layout_mode])
-        yield Header(icon="▲")
+        yield TitleBar(icon="▲")
         yield self._summary
         with ScrollableContainer(id="work-area"):
             yield VerticalScroll(*self._groups.values(), id="inputs", can_focus=False)
