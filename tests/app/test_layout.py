@@ -16,6 +16,7 @@ from tests.helpers.app import field_columns, results, running, settle, summary, 
 from tests.helpers.paths import ROOT
 from tr10tui.app import make_app
 from tr10tui.app.work_area.field import Field
+from tr10tui.app.work_area.press import PressLine
 from tr10tui.app.work_area.step_view import StepView
 
 #: (width, height) of the three layouts: one column, two panes, three panes.
@@ -105,7 +106,7 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
         assert _clipped(screen) == []
         # INPUT_IDS is every entry there is (a new field would be left unchecked otherwise).
         assert {w.id for w in screen.query("Input, Select") if w.id} == set(INPUT_IDS)
-        assert len(screen.query(Button)) == 1  # Add a stage
+        assert len(screen.query(PressLine)) == 1  # Add a stage
         # The summary is in view, whole, and stays so however far the work area scrolls.
         summary_widget = screen.query_one("#summary")
         assert screen.region.contains_region(summary_widget.region)

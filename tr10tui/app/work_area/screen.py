@@ -27,12 +27,12 @@ from textual.containers import ScrollableContainer, Vertical, VerticalScroll
 from textual.message import Message
 from textual.reactive import var
 from textual.screen import Screen
-from textual.widgets import Button, Select
+from textual.widgets import Select
 
 from tr10tui.app.session import Session
 from tr10tui.app.startup import resume_collection
 from tr10tui.app.work_area import text
-from tr10tui.app.work_area.cached import CachedStatic, PlainButton
+from tr10tui.app.work_area.cached import CachedStatic
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
 from tr10tui.app.work_area.footer import KeysFooter
 from tr10tui.app.work_area.layout import CLASSES, NARROW, WIDER, InputGroup, layout_for
@@ -47,6 +47,7 @@ from tr10tui.app.work_area.pickers import (
     user_motors,
 )
 from tr10tui.app.work_area.practice import Practice, PracticeRow, focus_answer
+from tr10tui.app.work_area.press import PressLine
 from tr10tui.app.work_area.stage_editor import StageEditor
 from tr10tui.app.work_area.step_view import StepView
 from tr10tui.app.work_area.summary import Summary
@@ -126,7 +127,7 @@ class WorkAreaScreen(Screen):
                        placeholder="0", hint="blank: sea level"),
                 self._temperature, self._rod]
         self._editors = self._stage_editors()
-        self._add_stage = PlainButton("Add a stage below (a booster)", id="add-stage", compact=True)
+        self._add_stage = PressLine("Add a stage below (a booster)", id="add-stage")
         self._other_problems = CachedStatic("", id="other-problems")
         self._static_fields = [*rocket, *drag, *site]
         self._fields = self._static_fields + [f for e in self._editors for f in e.fields]
@@ -361,13 +362,13 @@ class WorkAreaScreen(Screen):
 
     # ------------------------------------------------------------------ stages
 
-    @on(Button.Pressed, "#add-stage")
+    @on(PressLine.Pressed, "#add-stage")
     async def _add_pressed(self) -> None:
         await self.add_stage()
 
-    @on(Button.Pressed, ".remove-stage")
-    async def _remove_pressed(self, event: Button.Pressed) -> None:
-        await self.remove_stage(int(str(event.button.id).rsplit("-", 1)[1]))
+    @on(PressLine.Pressed, ".remove-stage")
+    async def _remove_pressed(self, event: PressLine.Pressed) -> None:
+        await self.remove_stage(int(str(event.control.id).rsplit("-", 1)[1]))
 
     async def add_stage(self) -> None:
         """A new first stage (a booster) under the stages there are."""

@@ -2,10 +2,11 @@
 catalogue figures the user may type over (the overrides)."""
 
 from textual.containers import Vertical
-from textual.widgets import Button, Static
+from textual.widgets import Static
 
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
 from tr10tui.app.work_area.pickers import MotorSelect, catalogue_motor, stage_select_value
+from tr10tui.app.work_area.press import PressLine
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import fields
 from tr10tui.worksheet.model import Stage
@@ -103,8 +104,7 @@ class StageEditor(Vertical):
             yield Static(f"Stage {k} — {role}", classes="stage-heading")
         yield from self.fields
         if n > 1:
-            yield Button(f"Remove stage {k}", id=f"remove-stage-{k}", classes="remove-stage",
-                         compact=True)
+            yield PressLine(f"Remove stage {k}", id=f"remove-stage-{k}", classes="remove-stage")
 
     def fits(self, k: int, n: int, stage: Stage) -> bool:
         """True when this editor has the fields stage k of n needs, so it can show ``stage``."""
