@@ -105,7 +105,7 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
             assert not panes  # not even made (nor its plots loaded)
         assert _clipped(screen) == []
         # INPUT_IDS is every entry there is (a new field would be left unchecked otherwise).
-        assert {w.id for w in screen.query("Input, Select") if w.id} == set(INPUT_IDS)
+        assert {w.id for w in screen.query("Input, Choice") if w.id} == set(INPUT_IDS)
         assert len(screen.query(PressLine)) == 1  # Add a stage
         # The summary is in view, whole, and stays so however far the work area scrolls.
         summary_widget = screen.query_one("#summary")

@@ -7,7 +7,7 @@ import pytest
 from tests.helpers.app import running, step_text
 from tests.helpers.paths import DATA
 from tr10tui.app import make_app
-from tr10tui.app.work_area.pickers import MotorSelect, file_value, user_motors
+from tr10tui.app.work_area.pickers import MotorChoice, file_value, user_motors
 from tr10tui.worksheet import sample_problem
 
 
@@ -29,9 +29,9 @@ async def test_a_downloaded_curve_can_be_picked_and_flies(motor_folder):
         # The broken file is reported in words, and the app carries on.
         assert any("broken.eng" in str(n.message) for n in app._notifications)
         assert __import__("gc").isenabled()  # the start's pause is over (tr10tui.app.startup)
-        select = app.query_one("#stage-1-motor", MotorSelect)
+        select = app.query_one("#stage-1-motor", MotorChoice)
         value = file_value(str(motor_folder / "Estes_C6_1.eng"), "C6-5")
-        assert value in {v for _, v in select._options}
+        assert value in {v for _, v in select.options()}
         select.value = value
         await pilot.pause()
         stage = app.worksheet.stages[0]

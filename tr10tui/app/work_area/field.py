@@ -11,7 +11,7 @@ from textual.content import Content
 from textual.geometry import Size
 from textual.reactive import Reactive
 from textual.widget import Widget
-from textual.widgets import Input, Select
+from textual.widgets import Input
 
 from tr10tui.app.work_area.cached import StyledWhenMounted
 from tr10tui.textsafe import visible
@@ -64,7 +64,7 @@ class FieldInput(StyledWhenMounted, Input):
 
 
 class Field(StyledWhenMounted, Widget):
-    """One labelled entry (an Input or a Select), its unit, and a hint or the reason it is wrong.
+    """One labelled entry (an Input, or a Choice of a list), its unit, and a hint or the reason it is wrong.
 
     The control is the field's one child; the field draws the rest itself, as text around
     it: the label in the control's left margin, the unit (entry fields only) in its right
@@ -86,7 +86,7 @@ class Field(StyledWhenMounted, Widget):
         self.label = label
         self.control = control
         self.path = path
-        self._unit = unit if not (bare or isinstance(control, Select)) else ""
+        self._unit = unit if not bare and isinstance(control, Input) else ""
         self._hint = hint
         self._problem: str | None = None
         self._bare = bare
@@ -123,7 +123,7 @@ class Field(StyledWhenMounted, Widget):
             self._changed()
 
     def set_unit(self, text: str) -> None:
-        if text != self._unit and not (self._bare or isinstance(self.control, Select)):
+        if text != self._unit and not self._bare and isinstance(self.control, Input):
             self._unit = text
             self._changed()
 

@@ -1,6 +1,6 @@
 """The motor picker: a stage's motor chosen from a table of the worksheet's motor data set.
 
-Opened by the stage's motor field (:class:`~tr10tui.app.work_area.pickers.MotorSelect`:
+Opened by the stage's motor field (:class:`~tr10tui.app.work_area.pickers.MotorChoice`:
 Enter, a click).  The table lists today's motors (the bundled library) or the
 report's (:mod:`.motor_list`), and the user's motor files, each with its maker,
 class, average thrust, burn time, total impulse, diameter and delays, the motors

@@ -3,7 +3,7 @@
 A motor field's value is a designation ("A8-3", "C6"), ``"maker:<maker>::<designation>"``
 for a motor of another maker than Estes (the stage's ``manufacturer``), or for a motor
 of the user's motor folder ``"file:<path>::<designation>"`` (:func:`pick_value`,
-:func:`parse_value`).  The field (:class:`MotorSelect`) opens the motor picker
+:func:`parse_value`).  The field (:class:`MotorChoice`) opens the motor picker
 (:mod:`.motor_picker`) on Enter or a click, which lists the worksheet's motor data
 set; :func:`set_stage_motor` puts a pick in the worksheet.
 """
@@ -12,10 +12,7 @@ from functools import cache
 from pathlib import Path
 from typing import NamedTuple
 
-from rich.text import Text
-from textual.widgets import Select
-
-from tr10tui.app.work_area.cached import StyledWhenMounted
+from tr10tui.app.work_area.choice import Choice
 from tr10tui.catalog import all_motors, all_tubes, designation, get_tube, resolve_designation
 from tr10tui.errors import Tr10Error
 from tr10tui.worksheet import fields
@@ -25,12 +22,6 @@ from tr10tui.worksheet.model import Stage
 FILE_PREFIX = "file:"
 #: A picker value that names a motor's maker: "maker:<maker>::<designation>".
 MAKER_PREFIX = "maker:"
-
-
-def _prompt(text: str) -> Text:
-    # Rich Text, not str: Textual 8's Select type-to-search only searches Text
-    # prompts (typing "C6" in the open list jumps to the C6 motors).
-    return Text(text)
 
 
 def catalogue_tube(name: str | None):
@@ -53,28 +44,41 @@ def catalogue_motor(text: str | None):
         return None
 
 
-def tube_options(current: str | None = None) -> list[tuple[Text, str]]:
+def tube_options(current: str | None = None) -> list[tuple[str, str]]:
     """The catalogue's tubes, and ``current`` marked when the catalogue lacks it."""
-    options = [(_prompt(t.name), t.name) for t in all_tubes()]
+    options = [(t.name, t.name) for t in all_tubes()]
     if current and current not in {v for _, v in options}:
-        options.append((_prompt(f"{current} (not in the catalogue)"), current))
+        options.append((f"{current} (not in the catalogue)", current))
     return options
 
 
-class TubeSelect(StyledWhenMounted, Select):
-    """The catalogue's body tubes; blank means "I type the diameter"."""
+class TubeChoice(Choice):
+    """The body tube: one of the catalogue's, or none ("I type the diameter"); Enter, space,
+    ↓ or a click opens the list of tubes (:class:`~.tube_list.TubeListScreen`)."""
+
+    PROMPT = "(typed diameter)"
 
     def __init__(self, value: str | None, **kwargs):
-        super().__init__(tube_options(value), value=value if value else Select.NULL,
-                         allow_blank=True,
-                         prompt="(typed diameter)", compact=True, **kwargs)
+        super().__init__(value, **kwargs)
         self.path = "rocket.body_tube"
+
+    def label(self, value: str) -> str:
+        return dict((v, text) for text, v in tube_options(value))[value]
 
     def show_tube(self, name: str | None) -> None:
         """Show tube ``name`` (None: a typed diameter) without it counting as a pick."""
-        with self.prevent(Select.Changed):
-            self.set_options(tube_options(name))
-            self.value = name if name else Select.NULL
+        self.show_value(name)
+
+    def action_choose(self) -> None:
+        from tr10tui.app.work_area.tube_list import TubeListScreen
+
+        self.app.push_screen(TubeListScreen(tube_options(self.value), self.value),
+                             callback=self._picked)
+
+    def _picked(self, answer) -> None:
+        if answer is not None:  # (value,): a tube, or (None,) for the typed diameter
+            self.value = answer[0]
+        self.focus()
 
 
 def file_value(path: str, motor: str) -> str:
@@ -175,57 +179,72 @@ def _listed() -> tuple[tuple[str, str], ...]:
 
 
 def _listed_values() -> frozenset[str]:
-    return frozenset(value for _, value in _listed())
+    return frozenset(_listed_labels())
 
 
-def motor_options(current: str | None) -> list[tuple[Text, str]]:
+def _listed_labels() -> dict[str, str]:
+    """Each listed motor's label by its field value."""
+    return _labels(user_motors().options if user_motors_scanned() else ())
+
+
+@cache
+def _labels(user_options: tuple[tuple[str, str], ...]) -> dict[str, str]:
+    return {value: label for label, value in _catalogue_designations() + user_options}
+
+
+def motor_options(current: str | None) -> list[tuple[str, str]]:
     """Every designation of the catalogue ("(not made)": no longer available), the user's
     own .eng motors, and ``current``."""
-    options = [(_prompt(label), value) for label, value in _listed()]
+    options = list(_listed())
     if current and current not in _listed_values():
-        motor, maker, path = parse_value(current)
-        label = (f"{motor or 'motor'} ({Path(path).name})" if path
-                 else f"{motor} ({maker})" if maker else current)
-        options.append((_prompt(label), current))
+        options.append((motor_label(current), current))
     return options
 
 
-class MotorSelect(StyledWhenMounted, Select):
-    """A stage's motor: shows the motor, and opens the motor picker (Enter, a click).
+def motor_label(value: str | None) -> str | None:
+    """What a motor field shows for ``value``: its label in the list ("A8-5 (not made)", "C6-5
+    (Estes_C6_1.eng)"), or for a motor the list lacks its designation and maker or file."""
+    if not value:
+        return None
+    label = _listed_labels().get(value)
+    if label is not None:
+        return label
+    motor, maker, path = parse_value(value)
+    return (f"{motor or 'motor'} ({Path(path).name})" if path
+            else f"{motor} ({maker})" if maker else value)
 
-    Its options are the report's designations, the user's motor files (once the folder is
-    scanned, after the first frame) and the value shown (the picker's list is made when it
-    opens: the library's index is read then).
+
+class MotorChoice(Choice):
+    """A stage's motor: shows the motor, and opens the motor picker (Enter, space, ↓, a click).
+
+    The picker (:mod:`.motor_picker`) makes its list when it opens (the library's index is
+    read then).  The value is the field's (:func:`pick_value`), or None for no motor.
     """
 
+    PROMPT = "choose a motor"
+
     def __init__(self, k: int, value: str | None, **kwargs):
-        super().__init__(motor_options(value), value=value if value else Select.NULL,
-                         allow_blank=True, prompt="choose a motor", compact=True,
-                         classes="motor-select", type_to_search=False, **kwargs)
+        super().__init__(value, classes="motor-select", **kwargs)
         self.stage = k
         self.path = fields.stage_path(k, "motor")
-        self._unlisted = bool(value) and value not in _listed_values()
         #: The picker's last answer, read by :func:`set_stage_motor` (None: set directly).
         self.picked = None
 
+    def label(self, value: str) -> str:
+        return motor_label(value) or value
+
+    def options(self) -> list[tuple[str, str]]:
+        """The motors the field knows by name: the catalogue's, the user's folder's (once it
+        is scanned) and the one shown (:func:`motor_options`)."""
+        return motor_options(self.value)
+
     def show_motor(self, value: str | None, *, relist: bool = False) -> None:
-        """Show ``value`` (None: no motor) without it counting as a pick (``relist``: make
-        the list again, as after the user's motor folder is scanned)."""
-        unlisted = bool(value) and value not in _listed_values()
-        with self.prevent(Select.Changed):
-            if relist or unlisted or self._unlisted:  # the list holds a motor of its own
-                self.set_options(motor_options(value))
-            self.value = value if value else Select.NULL
-        self._unlisted = unlisted
+        """Show ``value`` (None: no motor) without it counting as a pick (``relist``: after the
+        user's motor folder is scanned, when a file's motor has its label in the list)."""
+        self.show_value(value)
 
-    # The picker in place of the Select's drop-down list.
-    def action_show_overlay(self) -> None:
+    def action_choose(self) -> None:
         self.open_picker()
-
-    def _watch_expanded(self, expanded: bool) -> None:
-        if expanded:  # a click on the field
-            self.expanded = False
-            self.open_picker()
 
     def open_picker(self) -> None:
         """Open the motor picker over the work area for this stage."""
@@ -234,10 +253,9 @@ class MotorSelect(StyledWhenMounted, Select):
 
         ws = self.app.worksheet
         n = len(ws.stages)
-        current = parse_value(None if self.value is Select.NULL else str(self.value))
         title = "Motor" if n == 1 else f"Stage {self.stage} motor"
         self.app.push_screen(
-            MotorPickerScreen(title, ws.motor_data or DEFAULT_MOTOR_DATA, current,
+            MotorPickerScreen(title, ws.motor_data or DEFAULT_MOTOR_DATA, parse_value(self.value),
                               user_motors().motors, booster=self.stage < n,
                               system=self.app.unit_system),
             callback=self._picked)
@@ -246,15 +264,10 @@ class MotorSelect(StyledWhenMounted, Select):
         if pick is None:
             return
         self.picked = pick
-        unlisted = pick.value not in _listed_values()
         if pick.value == self.value:  # the same motor, perhaps from the other data set
-            self.post_message(Select.Changed(self, self.value))
+            self.post_message(self.Changed(self, self.value))
         else:
-            if unlisted:
-                with self.prevent(Select.Changed):
-                    self.set_options(motor_options(pick.value))
             self.value = pick.value
-        self._unlisted = unlisted
         self.focus()
 
 

@@ -27,20 +27,19 @@ from textual.containers import ScrollableContainer, Vertical, VerticalScroll
 from textual.message import Message
 from textual.reactive import var
 from textual.screen import Screen
-from textual.widgets import Select
 
 from tr10tui.app.session import Session
 from tr10tui.app.startup import resume_collection
 from tr10tui.app.work_area import text
 from tr10tui.app.work_area.cached import CachedStatic
+from tr10tui.app.work_area.choice import Choice
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
 from tr10tui.app.work_area.footer import KeysFooter
 from tr10tui.app.work_area.layout import CLASSES, NARROW, WIDER, InputGroup, layout_for
 from tr10tui.app.work_area.pickers import (
     EVERY_STAGE,
     NOTHING,
-    MotorSelect,
-    TubeSelect,
+    TubeChoice,
     booster_for,
     catalogue_tube,
     set_stage_motor,
@@ -110,7 +109,7 @@ class WorkAreaScreen(Screen):
                       id="title-field", bare=True)
         rocket = [title, number("Rocket empty weight", "rocket.empty_weight_oz", "oz",
                                 "empty-weight", hint="without motors")]
-        self._tube = TubeSelect(ws.body_tube, id="body-tube")
+        self._tube = TubeChoice(ws.body_tube, id="body-tube")
         self._tube_field = Field("Body tube", self._tube, path="rocket.body_tube")
         self._diameter = number("Body diameter", "rocket.diameter_in", "in", "diameter")
         self._cd = number("Drag coefficient C_D", "rocket.cd", "", "cd")
@@ -187,8 +186,7 @@ class WorkAreaScreen(Screen):
         for problem in found.problems:  # a bad file in the motor folder: say so, carry on
             self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
         for select in (e.motor.control for e in self._editors) if found.options else ():
-            select.show_motor(None if select.value is Select.NULL else str(select.value),
-                              relist=True)
+            select.show_motor(select.value, relist=True)
 
     # ------------------------------------------------------------------ the width
 
@@ -318,14 +316,13 @@ class WorkAreaScreen(Screen):
         if tube is not None and abs(tube.diameter_in - value) <= 5e-4:
             return
         self.session.worksheet.body_tube = None
-        with self._tube.prevent(Select.Changed):
-            self._tube.value = Select.NULL
+        self._tube.show_tube(None)
         self._fill_tube_placeholder()
 
-    @on(Select.Changed, "#body-tube")
-    def _tube_picked(self, event: Select.Changed) -> None:
+    @on(Choice.Changed, "#body-tube")
+    def _tube_picked(self, event: Choice.Changed) -> None:
         ws = self.session.worksheet
-        value = None if event.value is Select.NULL else str(event.value)
+        value = event.value
         if value == ws.body_tube:
             return
         if value is None:
@@ -346,12 +343,9 @@ class WorkAreaScreen(Screen):
         entry.placeholder = "" if tube is None else units.input_text(tube.diameter_in, "in", self.system)
         self._show_drag_hints()
 
-    @on(Select.Changed, ".motor-select")
-    def _motor_picked(self, event: Select.Changed) -> None:
-        select = event.select
-        if not isinstance(select, MotorSelect):
-            return
-        value = None if event.value is Select.NULL else str(event.value)
+    @on(Choice.Changed, ".motor-select")
+    def _motor_picked(self, event: Choice.Changed) -> None:
+        select, value = event.choice, event.value
         pick, select.picked = select.picked, None
         changed = set_stage_motor(self.session.worksheet, select.stage, value, pick)
         if changed == NOTHING:

@@ -5,7 +5,7 @@ from textual.containers import Vertical
 from textual.widgets import Static
 
 from tr10tui.app.work_area.field import Field, FieldInput, number_field, unit_label
-from tr10tui.app.work_area.pickers import MotorSelect, catalogue_motor, stage_select_value
+from tr10tui.app.work_area.pickers import MotorChoice, catalogue_motor, stage_select_value
 from tr10tui.app.work_area.press import PressLine
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import fields
@@ -72,7 +72,7 @@ class StageEditor(Vertical):
         self.n = n
         self.stage = stage
         self.motor = Field("Motor" if n == 1 else f"Stage {k} motor",
-                           MotorSelect(k, stage_select_value(stage), id=f"stage-{k}-motor"),
+                           MotorChoice(k, stage_select_value(stage), id=f"stage-{k}-motor"),
                            path=fields.stage_path(k, "motor"), hint=motor_hint(stage))
         #: The number fields by attribute ("count", "airframe_oz", the overrides).
         self.numbers: dict[str, Field] = {
