@@ -10,7 +10,6 @@ import sys
 import pytest
 from textual.containers import ScrollableContainer
 from textual.widgets import Button, Static
-from textual.widgets._footer import FooterKey
 
 from tests.helpers.app import field_columns, results, running, settle, summary, type_into, until
 from tests.helpers.paths import ROOT
@@ -61,7 +60,12 @@ def _clipped(screen) -> list[str]:
 
 
 def _footer_keys(app) -> list[str]:
-    return [key.key for key in app.screen.query_one("KeysFooter").query(FooterKey)]
+    """The keys the footer shows, each checked to be drawn (its key and words, in place)."""
+    footer = app.screen.query_one("KeysFooter")
+    line = footer.render().plain
+    for start, end, binding, _, _ in footer._spans:
+        assert line[start:end] == f"{app.get_key_display(binding)} {binding.description}"
+    return [key for key, _, _ in footer.keys_shown()]
 
 
 def _uncovered(app, widget) -> bool:
@@ -119,8 +123,7 @@ async def test_every_input_and_step_is_reachable_and_nothing_is_clipped(size):
         assert _clipped(screen) == []  # scrolled to the end as well
         # The footer's keys all fit: none is cut; F1 (which lists them all) always shows.
         footer = screen.query_one("KeysFooter")
-        for key in footer.query(FooterKey):
-            assert footer.region.contains_region(key.region), key.key
+        assert footer._spans and all(end <= footer.region.width for _, end, *_ in footer._spans)
         assert "f1" in _footer_keys(app)
         if width >= 120:
             assert {"f8", "f9", "f7", "f1", "ctrl+s", "ctrl+o"} <= set(_footer_keys(app))
@@ -167,14 +170,14 @@ async def test_the_footer_keeps_its_keys_after_practice_mode_and_a_dialog():
         assert app.screen is app.work_area and app.dialog_open()
         assert _footer_keys(app) == before
         footer = app.screen.query_one("KeysFooter")
-        dimmed = {k.key for k in footer.query(FooterKey) if k.has_class("-disabled")}
+        dimmed = {key for key, _, enabled in footer.keys_shown() if not enabled}
         assert {"ctrl+o", "ctrl+n", "f8"} <= dimmed and "f6" not in dimmed
         gate.set()
         await app.workers.wait_for_complete()
         await settle(pilot)
         assert not app.modified and app.worksheet.empty_weight_oz == 0.43  # the sample again
         assert _footer_keys(app) == before
-        assert not any(k.has_class("-disabled") for k in footer.query(FooterKey))
+        assert all(enabled for _, _, enabled in footer.keys_shown())
 
 
 @pytest.mark.slow  # a long pilot walk: CI runs it (pytest -m slow)
