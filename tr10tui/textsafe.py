@@ -30,8 +30,6 @@ anywhere.
 
 from __future__ import annotations
 
-import html
-
 __all__ = ["DEFAULT_LIMIT", "html_escape", "is_control", "markdown_escape", "visible"]
 
 #: Most characters :func:`visible` keeps by default [characters].
@@ -116,4 +114,6 @@ def markdown_escape(text, limit: int | None = DEFAULT_LIMIT) -> str:
 
 def html_escape(text, limit: int | None = DEFAULT_LIMIT) -> str:
     """:func:`visible` text, escaped for HTML (``& < > " '``): safe in an element or attribute."""
+    import html  # here, not at the top: the workbook's start has no HTML to write
+
     return html.escape(visible(text, limit), quote=True)

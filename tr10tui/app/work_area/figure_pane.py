@@ -36,6 +36,16 @@ def figure_key(solution: Solution, step: str) -> str | None:
 class FigurePane(Vertical):
     """The focused step's figure with the worksheet's reading, or the flight profile."""
 
+    # Here, not in work_area.tcss: parsed when the pane is first made (from 160 columns).
+    # (A widget's default CSS is scoped to it: each rule starts from the pane.)
+    DEFAULT_CSS = """
+    FigurePane > .figure-pane-title { height: auto; color: $text-primary; }
+    FigurePane > ChartPlot { height: 1fr; min-height: 12; }
+    FigurePane > #figure-pane-profile { height: 1fr; }
+    FigurePane #figure-pane-profile > ProfilePlot { height: 1fr; min-height: 8; }
+    FigurePane > .figure-pane-text { height: auto; max-height: 8; }
+    """
+
     def __init__(self, **kwargs) -> None:
         super().__init__(**kwargs)
         self._shown: tuple | None = None

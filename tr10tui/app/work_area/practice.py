@@ -193,6 +193,20 @@ class AnswerInput(Input):
 class PracticeRow(Horizontal):
     """One answer in practice mode: the label, the student's value, Check, Show, and the mark."""
 
+    # Here, not in work_area.tcss: parsed when practice mode first shows a row, not at start.
+    DEFAULT_CSS = """
+    PracticeRow { height: auto; }
+    PracticeRow .answer-label { width: 10; }
+    PracticeRow Input.answer { width: 14; }
+    PracticeRow .answer-unit { width: 8; padding-left: 1; }
+    PracticeRow Button { width: auto; min-width: 7; margin-right: 1; }
+    PracticeRow .answer-mark { width: 1fr; padding-left: 1; }
+    PracticeRow .answer-mark.-right { color: $text-success; text-style: bold; }
+    PracticeRow .answer-mark.-wrong { color: $text-error; text-style: bold; }
+    PracticeRow .answer-mark.-revealed { color: $text-warning; }
+    PracticeRow .answer-mark.-report { color: $text-accent; }
+    """
+
     @record
     class Typed(Message):
         """The student typed (or changed) the answer ``key``."""
