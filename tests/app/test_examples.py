@@ -33,3 +33,25 @@ def test_without_a_source_tree_the_package_copies_are_used(monkeypatch):
     names = [e.name for e in examples.examples()]
     assert names[0] == "sample-problem.toml" and "astron-alpha.toml" in names
     assert examples.sample_path().parent == examples.package_folder()
+
+
+def test_a_new_worksheet_is_the_bundled_sample_file_exactly():
+    """The start does not parse the sample file (tr10tui.app.session.new_worksheet): this is
+    what keeps the sample problem in memory and the file saying the same thing."""
+    import tomllib
+
+    from tr10tui.app.session import new_worksheet
+
+    ws, origin = new_worksheet()
+    path = examples.sample_path()
+    assert origin == path.name == "sample-problem.toml"
+    loaded = load(path)
+    assert ws == loaded  # every input and every reading, as the file reader gives them
+    assert ws.diameter_in is None and loaded.diameter_in is None  # the tube's diameter
+    assert ws.source_text == loaded.source_text == path.read_text(encoding="utf-8")
+    # And against the file's own TOML, read here.
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    assert (ws.title, ws.motor_data) == (data["title"], data["motor_data"])
+    assert {k: getattr(ws, k) for k in data["rocket"]} == data["rocket"]
+    assert [(s.motor, s.count) for s in ws.stages] == [(s["motor"], s["count"]) for s in data["stage"]]
+    assert ws.report == data["report"]

@@ -15,7 +15,6 @@ from tr10tui.errors import WorksheetFileError
 from tr10tui.records import record
 from tr10tui.worksheet import Solution, fields, solve
 from tr10tui.worksheet import display_units as units
-from tr10tui.worksheet import file as io
 from tr10tui.worksheet.model import Stage, Worksheet, sample_problem
 
 
@@ -25,14 +24,20 @@ def flight_inputs(ws: Worksheet) -> Worksheet:
 
 
 def new_worksheet() -> tuple[Worksheet, str | None]:
-    """A new worksheet prefilled with the report's sample problem, and the file it came from."""
+    """A new worksheet prefilled with the report's sample problem, and the file it came from.
+
+    The bundled sample file holds :func:`~tr10tui.worksheet.model.sample_problem` exactly
+    (tests/worksheet/test_worksheet_io.py checks it), so it is not parsed here: its text is
+    kept beside the problem (a save starts from it, keeping its comments), and the file
+    schema and msgspec stay off the workbook's start.
+    """
     from tr10tui import examples
 
     path = examples.sample_path()
     if path is not None:
         try:
-            return io.load(path), path.name
-        except WorksheetFileError:
+            return sample_problem().copy(source_text=path.read_text(encoding="utf-8")), path.name
+        except (OSError, UnicodeDecodeError):
             pass
     return sample_problem(), None
 
@@ -73,6 +78,8 @@ class Session:
 
         Raises :class:`~tr10tui.errors.WorksheetFileError` when it cannot be read.
         """
+        from tr10tui.worksheet import file as io
+
         ws = io.load(path)
         if as_example:
             return cls(ws, origin=path.name, base_dir=path.parent)
@@ -115,6 +122,8 @@ class Session:
                 words.append(units.convert_message(problem.message, system) if problem else path)
             return ("A field holds text that is not a number, so the file would not be a worksheet:\n• "
                     + "\n• ".join(words) + "\nCorrect it and save again.")
+        from tr10tui.worksheet import file as io
+
         try:
             io.loads(io.dumps(self.worksheet))
         except WorksheetFileError as err:
@@ -144,6 +153,8 @@ class Session:
         Raises :class:`~tr10tui.errors.WorksheetFileError` when the file cannot be written
         (the session is unchanged).
         """
+        from tr10tui.worksheet import file as io
+
         io.save(self.worksheet, path, io.results_table(solve(self.worksheet, path.parent)))
         self.path = path
         self.base_dir = path.parent

@@ -49,7 +49,8 @@ from tr10tui.records import record
 from tr10tui.studies.checks import check_number
 from tr10tui.studies.limits import TEMPERATURE_RANGE_F
 from tr10tui.textsafe import is_control
-from tr10tui.worksheet.schema import MAX_NOTE_CHARS, read_flights
+from tr10tui.worksheet.limits import MAX_NOTE_CHARS
+from tr10tui.worksheet.schema import read_flights
 
 __all__ = ["FLIGHT_FIELDS", "FLIGHT_KEYS", "TRACKING_KEYS", "TRACKING_WORDS", "FlightRecord",
            "Tracking", "flight_from_log", "flight_from_tracking", "flights_from_table",

@@ -14,7 +14,10 @@ __all__ = [
     "DEFAULT_ROD_LENGTH_FT",
     "MAX_DELAY_S",
     "MAX_MOTORS_PER_STAGE",
+    "MAX_NAME_CHARS",
+    "MAX_NOTE_CHARS",
     "MAX_STAGES",
+    "MAX_TITLE_CHARS",
     "MAX_V2_DRAG_FPS",
     "MIN_ROD_SPEED_FPS",
     "MIN_THRUST_TO_WEIGHT",
@@ -73,3 +76,11 @@ MAX_V2_DRAG_FPS = 700.0
 NAR_MAX_LIFT_OFF_G = 1500.0
 NAR_MAX_PROPELLANT_G = 125.0
 NAR_MAX_IMPULSE_NS = 320.0
+
+# The longest texts a worksheet file may hold (tr10tui.worksheet.schema refuses longer ones).
+#: Longest title [characters].
+MAX_TITLE_CHARS = 1_000
+#: Longest name: a motor, a maker, a body tube, a setting's choice [characters].
+MAX_NAME_CHARS = 200
+#: Longest note of a measured flight [characters].
+MAX_NOTE_CHARS = 2_000

@@ -149,7 +149,6 @@ def sample_problem() -> Worksheet:
         title="Sample problem",
         motor_data="report",
         body_tube="BT-20",
-        diameter_in=0.736,
         empty_weight_oz=0.43,
         cd=0.75,
         cda_in2=0.33,

@@ -68,7 +68,7 @@ import msgspec
 
 from tr10tui.catalog.motor_limits import MAX_PATH_CHARS
 from tr10tui.errors import InputError
-from tr10tui.worksheet.limits import MAX_STAGES
+from tr10tui.worksheet.limits import MAX_NAME_CHARS, MAX_NOTE_CHARS, MAX_STAGES, MAX_TITLE_CHARS
 from tr10tui.worksheet.model import (
     OPENROCKET_KEYS,
     OPENROCKET_TEXT_KEYS,
@@ -121,12 +121,6 @@ VERSION = 1
 
 #: A number that is not NaN or infinite (the studies' settings and flights).
 FiniteNumber = Annotated[float, msgspec.Meta(ge=-sys.float_info.max, le=sys.float_info.max)]
-#: Longest title [characters].
-MAX_TITLE_CHARS = 1_000
-#: Longest name: a motor, a maker, a body tube, a setting's choice [characters].
-MAX_NAME_CHARS = 200
-#: Longest note of a measured flight [characters].
-MAX_NOTE_CHARS = 2_000
 Title = Annotated[str, msgspec.Meta(max_length=MAX_TITLE_CHARS)]
 Name = Annotated[str, msgspec.Meta(max_length=MAX_NAME_CHARS)]
 PathText = Annotated[str, msgspec.Meta(max_length=MAX_PATH_CHARS)]

@@ -41,7 +41,7 @@ from tr10tui.studies.flights import (
 )
 from tr10tui.studies.measure_cd import WHAT, cd_curves, cd_grid, measure_cd
 from tr10tui.studies.tables import cell
-from tr10tui.worksheet.schema import MAX_NOTE_CHARS
+from tr10tui.worksheet.limits import MAX_NOTE_CHARS
 
 __all__ = ["MeasureCdScreen", "flight_source"]
 

@@ -16,7 +16,7 @@ from textual.widgets import Input
 from tr10tui.app.work_area.cached import StyledWhenMounted
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import display_units as units
-from tr10tui.worksheet.schema import MAX_TITLE_CHARS
+from tr10tui.worksheet.limits import MAX_TITLE_CHARS
 
 
 class TypingTarget(Protocol):
