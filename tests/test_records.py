@@ -88,6 +88,21 @@ class Pickled:
     b: tuple = ()
 
 
+def test_a_record_that_holds_itself_has_a_repr_as_dataclasses_gives_it():
+    def body():
+        class Node:
+            """A node."""
+
+            child: object = None
+
+        return Node
+
+    mine, theirs = _twins(False, body)
+    m, t = mine(), theirs()
+    m.child, t.child = m, t
+    assert repr(m) == repr(t) and repr(m).endswith(".Node(child=...)")
+
+
 def test_equality_of_one_nan_field_follows_tuple_identity_as_dataclasses_does():
     def body():
         class One:

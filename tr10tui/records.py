@@ -28,6 +28,7 @@ sentence written when first read): the constructor puts the value there.
 from __future__ import annotations
 
 import dataclasses
+import reprlib
 from dataclasses import MISSING, FrozenInstanceError
 from operator import attrgetter
 
@@ -150,6 +151,7 @@ def _values(names: tuple[str, ...]):
 
 
 def _repr(names: tuple[str, ...]):
+    @reprlib.recursive_repr()  # a record that holds itself shows "...", as dataclasses does
     def __repr__(self):
         inner = ", ".join(f"{name}={getattr(self, name)!r}" for name in names)
         return f"{self.__class__.__qualname__}({inner})"
