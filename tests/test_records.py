@@ -36,11 +36,12 @@ def test_fields_signature_defaults_and_factories(frozen):
     assert dataclasses.is_dataclass(mine)
     assert [(f.name, f.default, f.init, f.repr, f.compare) for f in dataclasses.fields(mine)] == \
         [(f.name, f.default, f.init, f.repr, f.compare) for f in dataclasses.fields(theirs)]
-    # The same parameters and defaults (a factory's default shows as its marker).
-    mine_sig, their_sig = inspect.signature(mine), inspect.signature(theirs)
-    assert list(mine_sig.parameters) == list(their_sig.parameters) == ["x", "y", "tags", "note"]
-    for name in ("x", "y", "note"):
-        assert mine_sig.parameters[name].default == their_sig.parameters[name].default
+    # The same signature, a factory's default shown as dataclasses shows it.
+    assert str(inspect.signature(mine)) == str(inspect.signature(theirs))
+    assert "tags: list = <factory>" in str(inspect.signature(mine))
+    # And dataclasses reports the class as it is.
+    for key in ("init", "repr", "eq", "frozen", "order"):
+        assert getattr(mine.__dataclass_params__, key) == getattr(theirs.__dataclass_params__, key)
     a, b = mine(1.5), mine(1.5)
     assert (a.x, a.y, a.tags, a.note, a.seen) == (1.5, 0.0, [], "", 0)
     assert a.tags is not b.tags  # a new list each time, as the factory promises
@@ -185,6 +186,88 @@ def test_a_deferred_words_field_is_written_when_first_read():
     said = Said(1, lambda: calls.append(1) or "hello")
     assert calls == []
     assert said.words == "hello" and said.words == "hello" and calls == [1]
+
+
+def test_frozen_and_plain_inherit_as_dataclasses_allows():
+    @record(frozen=True)
+    class Frozen:
+        """Frozen."""
+
+        a: int
+
+    @dataclasses.dataclass(frozen=True)
+    class TheirFrozenChild(Frozen):  # dataclasses itself accepts a frozen record as a base
+        b: int = 0
+
+    assert TheirFrozenChild(1, 2).b == 2
+
+    @record(frozen=True)
+    class MyFrozenChild(Frozen):
+        """Frozen too."""
+
+        b: int = 0
+
+    child = MyFrozenChild(1, 2)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        child.b = 3
+    with pytest.raises(TypeError, match="non-frozen dataclass from a frozen"):
+        @record
+        class Thawed(Frozen):
+            c: int = 0
+
+    @record
+    class Plain:
+        """Plain."""
+
+        a: int
+
+    with pytest.raises(TypeError, match="frozen dataclass from a non-frozen"):
+        @record(frozen=True)
+        class Refrozen(Plain):
+            b: int = 0
+
+
+def test_a_plain_record_sets_its_fields_through_setattr_and_descriptors():
+    seen = []
+
+    class Watched:
+        def __setattr__(self, name, value):
+            seen.append(name)
+            super().__setattr__(name, value)
+
+    @record
+    class Child(Watched):
+        """Its fields set as attributes, as a dataclass's are."""
+
+        a: int
+        b: int = 2
+
+    assert Child(1).b == 2 and seen == ["a", "b"]
+
+    class Slot:
+        """A data descriptor that keeps its value under another name (and no slot)."""
+
+        def __set_name__(self, owner, name):
+            self.key = "_" + name
+
+        def __get__(self, obj, owner=None):
+            if obj is None:
+                raise AttributeError
+            return obj.__dict__[self.key]
+
+        def __set__(self, obj, value):
+            obj.__dict__[self.key] = value * 10
+
+    for frozen in (False, True):
+        @record(frozen=frozen)
+        class Held:
+            """One descriptor field."""
+
+            n: int = Slot()  # noqa: RUF009  (a descriptor: the dataclass protocol)
+
+        held = Held(4)
+        assert held.n == 40 and "n" not in held.__dict__, frozen
+        assert dataclasses.replace(held, n=5).n == 50
 
 
 def test_what_it_does_not_do_is_refused_when_the_class_is_made():

@@ -16,13 +16,12 @@ instance's ``__dict__`` in one update rather than a call of ``object.__setattr__
 (the solver makes some hundred fields per keystroke).
 
 Not supported (a TypeError when the class is defined): ``order``, ``slots``, keyword-only
-fields, ``InitVar``, and a plain (not frozen) class with a ``__setattr__`` of its own, whose
-fields its ``__init__`` would step around.  tests/test_records.py checks each behaviour
-against :func:`dataclasses.dataclass` itself.
+fields and ``InitVar``.  tests/test_records.py checks each behaviour against
+:func:`dataclasses.dataclass` itself.
 
-A field may be a data descriptor that keeps its value in the instance's ``__dict__`` under
-the key its ``slot`` attribute names (:class:`~tr10tui.worksheet.deferred.DeferredWords`, a
-sentence written when first read): the constructor puts the value there.
+A field may be a data descriptor (:class:`~tr10tui.worksheet.deferred.DeferredWords`, a
+sentence written when first read): the constructor gives it its value through its
+``__set__``, as dataclasses' does.
 """
 
 from __future__ import annotations
@@ -52,17 +51,24 @@ def _make(cls, *, frozen: bool, eq: bool, with_repr: bool):
     own_hash = "__hash__" in own and not (cls.__dict__["__hash__"] is None and "__eq__" in own)
     if frozen and ("__setattr__" in own or "__delattr__" in own):
         raise TypeError(f"record: frozen {cls.__name__} defines __setattr__ or __delattr__")
-    if not frozen and "__setattr__" in own:
-        raise TypeError(f"record: {cls.__name__} defines __setattr__")
-    # The fields as dataclasses reads them, and nothing written: no method to compile.
-    dataclasses.dataclass(cls, init=False, repr=False, eq=False)
+    bases = [b for b in cls.__mro__[1:] if "__dataclass_fields__" in b.__dict__]
+    if frozen and any(not b.__dataclass_params__.frozen for b in bases):
+        raise TypeError("cannot inherit frozen dataclass from a non-frozen one")
+    if not frozen and any(b.__dataclass_params__.frozen for b in bases):
+        raise TypeError("cannot inherit non-frozen dataclass from a frozen one")
+    # The fields as dataclasses reads them, and nothing written: no method to compile (but
+    # for a frozen dataclass's subclass, which dataclasses makes frozen itself: it checks).
+    frozen_base = any(b.__dataclass_params__.frozen for b in bases)
+    dataclasses.dataclass(cls, init=False, repr=False, eq=False, frozen=frozen_base)
+    params = cls.__dataclass_params__  # what the class is, as dataclasses reports it
+    params.init, params.repr, params.eq, params.frozen = True, with_repr, eq, frozen
     fields = dataclasses.fields(cls)
     for f in fields:
         if f.kw_only is True or isinstance(f.type, dataclasses.InitVar):
             raise TypeError(f"record: {cls.__name__}.{f.name} is keyword-only or an InitVar")
     methods = {}
     if "__init__" not in own:
-        methods["__init__"] = _init(cls, fields)
+        methods["__init__"] = _init(cls, fields, frozen)
     if with_repr and "__repr__" not in own:
         methods["__repr__"] = _repr(tuple(f.name for f in fields if f.repr))
     if eq and "__eq__" not in own:
@@ -80,7 +86,7 @@ def _make(cls, *, frozen: bool, eq: bool, with_repr: bool):
         import inspect
 
         cls.__doc__ = cls.__name__ + str(inspect.signature(cls)).replace(" -> None", "")
-    if frozen:
+    if frozen and not frozen_base:
         field_names = frozenset(f.name for f in fields)
 
         def __setattr__(self, name, value):
@@ -99,13 +105,27 @@ def _make(cls, *, frozen: bool, eq: bool, with_repr: bool):
     return cls
 
 
-def _init(cls, fields):
-    """The class's ``__init__``: its parameters, defaults and factories as dataclasses has them."""
-    namespace: dict = {"_MISSING": MISSING}
-    params, items = [], []
+class _Factory:
+    """The default a factory field's parameter shows, as dataclasses shows it."""
+
+    def __repr__(self) -> str:
+        return "<factory>"
+
+
+_FACTORY = _Factory()
+
+
+def _init(cls, fields, frozen: bool):
+    """The class's ``__init__``: its parameters, defaults and factories as dataclasses has them.
+
+    A plain class's sets each field as an attribute, as dataclasses' does (through the
+    class's ``__setattr__`` and any descriptor).  A frozen class's fills the instance's
+    ``__dict__`` in one update, but for a field that is a data descriptor, which is given
+    its value through its ``__set__``.
+    """
+    namespace: dict = {"_FACTORY": _FACTORY}
+    params, plain, described = [], [], []
     for f in fields:
-        # A descriptor that keeps its value in the instance's __dict__ names the key.
-        key = getattr(cls.__dict__.get(f.name), "slot", f.name)
         if f.default is not MISSING:
             namespace[f"_d_{f.name}"] = f.default
         if f.default_factory is not MISSING:
@@ -114,10 +134,10 @@ def _init(cls, fields):
             if f.default is not MISSING:
                 params.append(f"{f.name}=_d_{f.name}")
             elif f.default_factory is not MISSING:
-                params.append(f"{f.name}=_MISSING")
+                params.append(f"{f.name}=_FACTORY")
             else:
                 params.append(f.name)
-            value = (f"_f_{f.name}() if {f.name} is _MISSING else {f.name}"
+            value = (f"_f_{f.name}() if {f.name} is _FACTORY else {f.name}"
                      if f.default_factory is not MISSING else f.name)
         elif f.default is not MISSING:
             value = f"_d_{f.name}"
@@ -125,14 +145,22 @@ def _init(cls, fields):
             value = f"_f_{f.name}()"
         else:
             continue  # set by __post_init__, or not at all (as dataclasses leaves it)
-        items.append(f"{key!r}: {value}")
+        descriptor = cls.__dict__.get(f.name)
+        if hasattr(type(descriptor), "__set__"):
+            namespace[f"_s_{f.name}"] = descriptor
+            described.append(f"    _s_{f.name}.__set__(self, {value})\n")
+        elif frozen:
+            plain.append(f"{f.name!r}: {value}")
+        else:
+            described.append(f"    self.{f.name} = {value}\n")
     seen_default = False  # Python's own rule, as dataclasses applies it
     for p in params:
         if "=" in p:
             seen_default = True
         elif seen_default:
             raise TypeError(f"non-default argument {p!r} follows default argument")
-    body = f"    self.__dict__.update({{{', '.join(items)}}})\n" if items else ""
+    body = f"    self.__dict__.update({{{', '.join(plain)}}})\n" if plain else ""
+    body += "".join(described)
     if hasattr(cls, "__post_init__"):
         body += "    self.__post_init__()\n"
     source = f"def __init__(self, {', '.join(params)}):\n" + (body or "    pass\n")

@@ -136,3 +136,18 @@ def test_a_writer_that_fails_fails_every_read_not_only_the_first():
     assert sol.step("1") is written[0]  # written before the failure
     with pytest.raises(ValueError, match="could not be written"):
         sol.step("2")
+
+
+def test_a_solution_made_directly_sets_its_steps_through_their_slot():
+    """Solution's steps are a data descriptor: its constructor gives them their value
+    through it (tr10tui.records), so a Solution made by hand reads, copies and pickles."""
+    import copy
+    import dataclasses
+    import pickle
+
+    from tr10tui.worksheet import Solution, sample_problem
+
+    sol = Solution(sample_problem(), [], [])
+    assert sol.steps == [] and "steps" not in sol.__dict__
+    assert copy.copy(sol).steps == [] and pickle.loads(pickle.dumps(sol)).steps == []
+    assert dataclasses.replace(sol, problems=[]).steps == []
