@@ -55,3 +55,28 @@ def test_a_new_worksheet_is_the_bundled_sample_file_exactly():
     assert {k: getattr(ws, k) for k in data["rocket"]} == data["rocket"]
     assert [(s.motor, s.count) for s in ws.stages] == [(s["motor"], s["count"]) for s in data["stage"]]
     assert ws.report == data["report"]
+
+
+def test_a_sample_file_edited_to_say_something_else_is_not_saved_from(tmp_path, monkeypatch):
+    """A new worksheet keeps the sample file's text unread; its first save reads it, and if
+    the file says something else than the sample problem, the save does not start from it."""
+    from tr10tui.app.session import Session
+    from tr10tui.worksheet import sample_problem
+
+    edited = tmp_path / "sample-problem.toml"
+    text = examples.sample_path().read_text(encoding="utf-8")
+    edited.write_text(text.replace("empty_weight_oz = 0.43", "empty_weight_oz = 0.5")
+                      + "# a note the edit added\n", encoding="utf-8")
+    monkeypatch.setattr(examples, "sample_path", lambda: edited)
+    session = Session.new()
+    assert session.worksheet == sample_problem() and session.unread_text
+    session.write(tmp_path / "mine.toml")
+    saved = (tmp_path / "mine.toml").read_text(encoding="utf-8")
+    assert "a note the edit added" not in saved  # written afresh, not from the edited text
+    assert load(tmp_path / "mine.toml") == sample_problem()
+
+    # The bundled file, unedited: the save starts from its text, its comment kept.
+    monkeypatch.undo()
+    session = Session.new()
+    session.write(tmp_path / "again.toml")
+    assert "# the report's 1970s motor figures" in (tmp_path / "again.toml").read_text()

@@ -12,7 +12,6 @@ from tr10tui.app.work_area.field import Field, FieldInput
 CSS = """
 Field { height: auto; }
 Field > FieldInput { width: 10; margin: 0 6 0 20; }
-Field.-bad > .field--info { text-style: bold; }
 """
 
 HINT = "the average thrust over the burn, total impulse divided by burn time, from the catalogue"

@@ -55,11 +55,17 @@ def test_the_start_is_frozen_when_the_collector_resumes_and_thawed_at_the_end(co
     startup.pause_collection()
     before = gc.get_freeze_count()
     made = [[n] for n in range(1000)]  # objects the collector tracks, made during the start
+    probe = made[0]
+
+    def looked_at() -> bool:  # among the objects the collector's generations hold
+        return any(o is probe for o in gc.get_objects())
+
+    assert looked_at()
     startup.resume_collection(freeze=True)
     assert gc.isenabled() and gc.get_freeze_count() >= before + len(made)
-    assert not any(gc.is_tracked(m) and m in gc.get_objects(generation=2) for m in made[:3])
+    assert not looked_at()  # frozen: no collection looks at it
     startup.thaw()
-    assert gc.get_freeze_count() == 0
+    assert gc.get_freeze_count() == 0 and looked_at()
     startup.thaw()  # nothing frozen: nothing to do
     assert gc.get_freeze_count() == 0
 
@@ -73,3 +79,15 @@ async def test_the_workbook_thaws_what_it_froze_when_it_ends():
         await settle(pilot)  # the whole work area is up: the start is frozen
         assert gc.isenabled() and gc.get_freeze_count() > 0
     assert gc.get_freeze_count() == 0
+
+
+def test_objects_someone_else_froze_stay_frozen(collector):
+    gc.freeze()  # as a host program might have done
+    try:
+        count = gc.get_freeze_count()
+        startup.pause_collection()
+        startup.resume_collection(freeze=True)
+        startup.thaw()
+        assert gc.isenabled() and gc.get_freeze_count() == count
+    finally:
+        gc.unfreeze()

@@ -31,7 +31,7 @@ async def test_a_downloaded_curve_can_be_picked_and_flies(motor_folder):
         assert __import__("gc").isenabled()  # the start's pause is over (tr10tui.app.startup)
         select = app.query_one("#stage-1-motor", MotorChoice)
         value = file_value(str(motor_folder / "Estes_C6_1.eng"), "C6-5")
-        assert value in {v for _, v in select.options()}
+        assert value in {v for _, v in user_motors().options}  # the picker's list has it
         select.value = value
         await pilot.pause()
         stage = app.worksheet.stages[0]

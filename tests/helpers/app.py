@@ -138,12 +138,14 @@ def step_text(app, number: str) -> str:
 
 
 def results(app, number: str) -> str:
-    """The results of step ``number`` (or why it is blocked), as the step shows them."""
+    """The results of step ``number`` (or why it is blocked), read off the step's drawn text:
+    what follows its heading and worked lines ('' when nothing does)."""
     view = app.query_one("#step-" + number.replace(".", "-"))
-    part = view.shown["results"]
-    shown = part if isinstance(part, str) else part.plain
-    assert shown in text(view.query_one(".step-text"))  # drawn, not only kept
-    return shown
+    drawn = text(view.query_one(".step-text"))
+    before = "\n".join(plain for plain in (getattr(view.shown[name], "plain", view.shown[name])
+                                            for name in ("head", "lines")) if plain)
+    assert drawn.startswith(before), (drawn, before)
+    return drawn[len(before):].lstrip("\n")
 
 
 def summary(app) -> str:

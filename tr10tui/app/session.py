@@ -7,6 +7,7 @@ opened with (the report's chart readings in a file belong to those; once an inpu
 changes they no longer apply).  No textual here: the app shows a session.
 """
 
+import dataclasses
 import re
 from dataclasses import field
 from pathlib import Path
@@ -27,18 +28,21 @@ def new_worksheet() -> tuple[Worksheet, str | None]:
     """A new worksheet prefilled with the report's sample problem, and the file it came from.
 
     The bundled sample file holds :func:`~tr10tui.worksheet.model.sample_problem` exactly
-    (tests/worksheet/test_worksheet_io.py checks it), so it is not parsed here: its text is
-    kept beside the problem (a save starts from it, keeping its comments), and the file
-    schema and msgspec stay off the workbook's start.
+    (tests/app/test_examples.py checks it), so it is not parsed here: its text is kept
+    beside the problem, for a save to start from (keeping its comments), and the file schema
+    and msgspec stay off the workbook's start.  The text is read as a worksheet when it is
+    first saved from (:meth:`Session.write`): if the file was edited to say something else,
+    the save writes the worksheet in the canonical form instead.
     """
     from tr10tui import examples
 
     path = examples.sample_path()
     if path is not None:
         try:
-            return sample_problem().copy(source_text=path.read_text(encoding="utf-8")), path.name
+            text = path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError):
-            pass
+            return sample_problem(), None
+        return dataclasses.replace(sample_problem(), source_text=text), path.name
     return sample_problem(), None
 
 
@@ -55,6 +59,8 @@ class Session:
     base_dir: Path | None = None
     #: The flight inputs as opened (see :meth:`readings_apply`).
     loaded_inputs: Worksheet = field(init=False, repr=False)
+    #: The worksheet's text is the sample file's, not read as a worksheet yet (new_worksheet).
+    unread_text: bool = field(default=False, repr=False)
 
     def __post_init__(self) -> None:
         if self.base_dir is None:
@@ -65,7 +71,7 @@ class Session:
     def new(cls) -> "Session":
         """The report's sample problem, as a new worksheet."""
         ws, origin = new_worksheet()
-        return cls(ws, origin=origin)
+        return cls(ws, origin=origin, unread_text=ws.source_text is not None)
 
     @classmethod
     def blank(cls) -> "Session":
@@ -155,6 +161,14 @@ class Session:
         """
         from tr10tui.worksheet import file as io
 
+        if self.unread_text:  # the sample file's text: a save starts from it if it says the same
+            self.unread_text = False
+            try:
+                same = io.loads(self.worksheet.source_text) == sample_problem()
+            except WorksheetFileError:
+                same = False
+            if not same:
+                self.worksheet.source_text = None
         io.save(self.worksheet, path, io.results_table(solve(self.worksheet, path.parent)))
         self.path = path
         self.base_dir = path.parent

@@ -13,11 +13,13 @@ app and the work area; the app resumes it on unmounting too, should it quit befo
 runs as usual from then on.
 
 When the work area is up, the objects the start made are frozen (:func:`gc.freeze`) as the
-collector resumes: they live as long as the app, so no later collection need look at them
-again.  Otherwise the first full collection after the start looked through all 86,000 of
-them (~25 ms, delaying the first complete frame).  The cost is the start's own garbage,
-some 2,600 objects (a few hundred kB), kept until the app ends: the app thaws them then
-(:func:`thaw`), so a process that runs the workbook again (the tests) loses nothing.
+collector resumes: nearly all of them live as long as the app, so no later collection need
+look at them again.  Otherwise the first full collection after the start looked through all
+86,000 of them (~25 ms, delaying the first complete frame).  The cost: what the start made
+and later drops (its garbage, some 2,600 objects, a few hundred kB; a stage editor removed
+later, the first solution) is not collected until the app ends.  The app thaws them then
+(:func:`thaw`), so a process that runs the workbook again (the tests) loses nothing.  If
+someone else froze objects already, nothing is frozen here (and so nothing of theirs thawed).
 
 A collector paused by someone else (``gc.isenabled()`` false) is left as it is.
 """
@@ -43,7 +45,7 @@ def resume_collection(*, freeze: bool = False) -> None:
     global _paused, _frozen
     if _paused:
         _paused = False
-        if freeze:
+        if freeze and gc.get_freeze_count() == 0:
             gc.freeze()
             _frozen = True
         gc.enable()

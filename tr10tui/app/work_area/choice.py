@@ -80,7 +80,3 @@ class Choice(StyledWhenMounted, Static, can_focus=True):
     def action_choose(self) -> None:
         """Open what changes the value (a subclass's)."""
         raise NotImplementedError
-
-    def chosen(self, value: str | None) -> None:
-        """The answer of what :meth:`action_choose` opened (None: cancelled): the new value."""
-        self.focus()

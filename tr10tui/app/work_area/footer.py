@@ -111,6 +111,7 @@ class KeysFooter(Widget):
         state = self._state()
         if state != self._shown:
             self._shown = state
+            self._hover, self.tooltip = None, None  # the keys under the mouse may have moved
             self.refresh()
 
     def render(self) -> Content:

@@ -44,11 +44,21 @@ def catalogue_motor(text: str | None):
         return None
 
 
+def tube_label(name: str) -> str:
+    """A tube's name, marked when the catalogue lacks it."""
+    return name if name in _tube_names() else f"{name} (not in the catalogue)"
+
+
+@cache
+def _tube_names() -> frozenset[str]:
+    return frozenset(t.name for t in all_tubes())
+
+
 def tube_options(current: str | None = None) -> list[tuple[str, str]]:
     """The catalogue's tubes, and ``current`` marked when the catalogue lacks it."""
     options = [(t.name, t.name) for t in all_tubes()]
-    if current and current not in {v for _, v in options}:
-        options.append((f"{current} (not in the catalogue)", current))
+    if current and current not in _tube_names():
+        options.append((tube_label(current), current))
     return options
 
 
@@ -63,7 +73,7 @@ class TubeChoice(Choice):
         self.path = "rocket.body_tube"
 
     def label(self, value: str) -> str:
-        return dict((v, text) for text, v in tube_options(value))[value]
+        return tube_label(value)
 
     def show_tube(self, name: str | None) -> None:
         """Show tube ``name`` (None: a typed diameter) without it counting as a pick."""
@@ -173,32 +183,15 @@ def user_motors_scanned() -> bool:
     return user_motors.cache_info().currsize > 0
 
 
-def _listed() -> tuple[tuple[str, str], ...]:
-    """The motor fields' options: the catalogue's, and the user's once the folder is scanned."""
-    return _catalogue_designations() + (user_motors().options if user_motors_scanned() else ())
-
-
-def _listed_values() -> frozenset[str]:
-    return frozenset(_listed_labels())
-
-
-def _listed_labels() -> dict[str, str]:
-    """Each listed motor's label by its field value."""
-    return _labels(user_motors().options if user_motors_scanned() else ())
+def _user_options() -> tuple[tuple[str, str], ...]:
+    """(label, field value) of the user's motors, once the folder is scanned (else none)."""
+    return user_motors().options if user_motors_scanned() else ()
 
 
 @cache
 def _labels(user_options: tuple[tuple[str, str], ...]) -> dict[str, str]:
+    """Each motor's label by its field value: the catalogue's, and ``user_options``."""
     return {value: label for label, value in _catalogue_designations() + user_options}
-
-
-def motor_options(current: str | None) -> list[tuple[str, str]]:
-    """Every designation of the catalogue ("(not made)": no longer available), the user's
-    own .eng motors, and ``current``."""
-    options = list(_listed())
-    if current and current not in _listed_values():
-        options.append((motor_label(current), current))
-    return options
 
 
 def motor_label(value: str | None) -> str | None:
@@ -206,7 +199,7 @@ def motor_label(value: str | None) -> str | None:
     (Estes_C6_1.eng)"), or for a motor the list lacks its designation and maker or file."""
     if not value:
         return None
-    label = _listed_labels().get(value)
+    label = _labels(_user_options()).get(value)
     if label is not None:
         return label
     motor, maker, path = parse_value(value)
@@ -233,14 +226,8 @@ class MotorChoice(Choice):
     def label(self, value: str) -> str:
         return motor_label(value) or value
 
-    def options(self) -> list[tuple[str, str]]:
-        """The motors the field knows by name: the catalogue's, the user's folder's (once it
-        is scanned) and the one shown (:func:`motor_options`)."""
-        return motor_options(self.value)
-
-    def show_motor(self, value: str | None, *, relist: bool = False) -> None:
-        """Show ``value`` (None: no motor) without it counting as a pick (``relist``: after the
-        user's motor folder is scanned, when a file's motor has its label in the list)."""
+    def show_motor(self, value: str | None) -> None:
+        """Show ``value`` (None: no motor) without it counting as a pick."""
         self.show_value(value)
 
     def action_choose(self) -> None:

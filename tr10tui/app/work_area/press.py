@@ -28,9 +28,6 @@ class PressLine(Static, can_focus=True):
         def control(self) -> "PressLine":
             return self.line
 
-    def __init__(self, label: str, **kwargs):
-        super().__init__(label, **kwargs)
-
     def action_press(self) -> None:
         if not self.disabled:
             self.post_message(self.Pressed(self))

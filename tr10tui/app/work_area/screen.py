@@ -180,13 +180,10 @@ class WorkAreaScreen(Screen):
     def _started(self) -> None:
         """The whole work area is on screen: the garbage collector runs again (it waited,
         tr10tui.app.startup), and the user's motor folder is scanned (it reads .eng files
-        with numpy): its motors join the motor fields' lists, a bad file is said in words."""
+        with numpy): its motors join the motor picker's list, a bad file is said in words."""
         resume_collection(freeze=True)
-        found = user_motors()
-        for problem in found.problems:  # a bad file in the motor folder: say so, carry on
+        for problem in user_motors().problems:  # a bad file in the motor folder: say so
             self.app.notify(problem, title="Motor folder", severity="warning", timeout=10)
-        for select in (e.motor.control for e in self._editors) if found.options else ():
-            select.show_motor(select.value, relist=True)
 
     # ------------------------------------------------------------------ the width
 

@@ -42,11 +42,14 @@ class StepView(Vertical):
         #: The head, lines, results and (step 8) verdict as last drawn ('' for none).
         self.shown: dict[str, Content | str] = {}
         self._text: CachedStatic | None = None
+        #: The step the parts were made with (see :meth:`compose`).
+        self._composed: tuple | None = None
         self._verdict: CachedStatic | None = None
 
     def compose(self):
         # Made with what it shows (the step pushed in before mounting): drawn in the same
         # layout as it is mounted, not in a second one after.
+        self._composed = self._step
         self.shown, kind = (self._contents(*self._step) if self._step is not None else
                             ({"head": text.head(self.number, text.step_name(self.number), None,
                                                 ""), "lines": "", "results": "", "verdict": ""},
@@ -65,7 +68,9 @@ class StepView(Vertical):
 
     def on_mount(self) -> None:
         self._drawn = True
-        if self._step is not None:
+        if self._step is self._composed and self._step is not None:
+            self._show_practice(*self._step)  # the text is drawn already: made with it
+        elif self._step is not None:
             self._draw(*self._step)
 
     def show(self, step: Step, system: str, practice: Practice) -> None:
@@ -97,6 +102,10 @@ class StepView(Vertical):
             self._verdict.show(self.shown["verdict"])
             for each in VERDICT_KINDS:
                 self._verdict.set_class(kind == each, f"-{each}")
+        self._show_practice(step, system, practice)
+
+    def _show_practice(self, step: Step, system: str, practice: Practice) -> None:
+        """Practice mode's class and answer rows (or none)."""
         self.set_class(practice.on, "-practice")
         if practice.on:
             self._show_answers(step, system, practice)
