@@ -2,7 +2,7 @@
 
 import pytest
 
-from tests.helpers.app import WORKSHEETS, click, results, running, summary, type_into, until
+from tests.helpers.app import WORKSHEETS, click, results, running, settle, summary, type_into, until
 from tr10tui.app import make_app, run_app
 from tr10tui.app.dialogs import ChoiceScreen, MessageScreen, OpenScreen, PathScreen
 from tr10tui.app.session import Session
@@ -208,3 +208,21 @@ async def test_the_command_palette_opens_an_example_as_a_new_worksheet():
         assert app.screen.query_one("#path-input").value.endswith(".toml")
         await pilot.press("escape")
         assert not isinstance(app.screen, PathScreen)
+
+
+async def test_a_value_shown_rounded_is_not_taken_for_an_edit(tmp_path):
+    """A file's 0.430342335784881 oz shows as 0.4303: opening it changes nothing, and saving
+    it keeps every digit (the field used to put its rounded text back into the worksheet)."""
+    import tomllib
+
+    path = tmp_path / "precise.toml"
+    path.write_text((WORKSHEETS / "sample-problem.toml").read_text(encoding="utf-8").replace(
+        "empty_weight_oz = 0.43", "empty_weight_oz = 0.430342335784881"), encoding="utf-8")
+    app = make_app(path)
+    async with running(app) as pilot:
+        await settle(pilot)
+        assert app.query_one("#empty-weight").value == "0.4303"
+        assert not app.modified and app.worksheet.empty_weight_oz == 0.430342335784881
+        app.session.write(path)
+    assert tomllib.loads(path.read_text(encoding="utf-8"))["rocket"]["empty_weight_oz"] \
+        == 0.430342335784881

@@ -225,3 +225,24 @@ async def test_the_score_survives_save_and_load(tmp_path):
         assert _mark(app, "8", "t_c_s").startswith("answer: 4.9 s")
         assert isinstance(app.focused, AnswerInput) and _focused_key(app) == ("2", "cda_in2")
         assert not app.modified and app.title == "practised.toml"
+
+
+@pytest.mark.parametrize("size", [(120, 40), (100, 40)], ids=["two-panes", "one-column"])
+async def test_a_mark_is_shown_whole_beside_the_answer_or_under_it(size):
+    """Beside the answer when the row has room; under it, across the row, in the narrower
+    steps pane of the two-pane layout (beside it there, the mark had one column)."""
+    app = make_app()
+    async with running(app, size) as pilot:
+        await pilot.press("f5")
+        words = await _answer(pilot, "1", "w_i_oz", "38")  # far off: a long sentence
+        assert words.startswith("✗")
+        row = _row(app, "1", "w_i_oz")
+        mark = row.query_one(".answer-mark")
+        assert row.has_class("-stacked") == (row.size.width < PracticeRow.MARK_BESIDE_FROM)
+        assert mark.region.width >= 24 and mark.region.height >= 1
+        lines = mark.get_content_height(mark.content_size, mark.content_size, mark.content_size.width)
+        assert lines <= mark.content_size.height  # every line of the words in view
+        assert row.region.contains_region(mark.region)
+        entry = row.query_one(AnswerInput)
+        assert mark.region.y > entry.region.y if row.has_class("-stacked") else \
+            mark.region.y == entry.region.y

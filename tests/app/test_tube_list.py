@@ -16,8 +16,10 @@ async def test_the_tube_list_chooses_cancels_and_goes_back_to_a_typed_diameter()
         await pilot.press("enter")
         await until(pilot, lambda: isinstance(app.screen, TubeListScreen), "the tube list")
         listed = app.screen.query_one("#tube-list")
-        assert [str(listed.get_option_at_index(i).prompt) for i in range(listed.option_count)] \
-            == [TYPED, *names]
+        shown = [str(listed.get_option_at_index(i).prompt) for i in range(listed.option_count)]
+        assert shown[0] == TYPED and [line.split()[0] for line in shown[1:]] == names
+        for line, tube in zip(shown[1:], all_tubes(), strict=True):  # each with its diameter
+            assert line.split()[1:] == [f"{tube.diameter_in:g}", "in"], line
         assert listed.highlighted == 1 + names.index("BT-20")
         await pilot.press("down", "enter")
         chosen = names[names.index("BT-20") + 1]
@@ -38,3 +40,5 @@ async def test_the_tube_list_chooses_cancels_and_goes_back_to_a_typed_diameter()
         await until(pilot, lambda: app.worksheet.body_tube is None, "a typed diameter")
         assert app.worksheet.diameter_in == diameter and field.value is None
         assert "typed diameter" in field.render().plain
+        await until(pilot, lambda: app.focused is app.query_one("#diameter"),
+                    "the focus where the diameter is typed")

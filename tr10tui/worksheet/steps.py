@@ -309,7 +309,7 @@ def cda_far(inputs: CheckedInputs) -> SolutionWarning | None:
         return None
     return SolutionWarning(
         "cda-far", f"the typed C_DA {fmt.given(cda)} in² is far from the "
-        f"{fmt.quantity(computed, 'in²', 3)} this body and C_D give: clear C_DA to use the body's")
+        f"{fmt.quantity(computed, 'in²', 3)} this body and C_D give: clear C_DA to use C_D × the body's area")
 
 
 def _drag(spec: StepSpec, work: Work) -> Step:

@@ -41,9 +41,16 @@ class FieldInput(StyledWhenMounted, Input):
             kwargs.setdefault("max_length", MAX_TITLE_CHARS)
             kwargs["value"] = self._show_title(kwargs.get("value", ""))
         classes = kwargs.pop("classes", "")
+        shown = kwargs.pop("value", None)
         super().__init__(classes=f"field-input {classes}".strip(), select_on_focus=False, **kwargs)
         self.path = path
         self.unit = unit
+        if shown:
+            # What the field is made with is shown, not typed: Input would say it changed,
+            # and a value shown rounded (0.4303 for a file's 0.430342335784881) would then
+            # replace the file's, and the worksheet open as changed.
+            with self.prevent(Input.Changed):
+                self.value = shown
 
     def on_input_changed(self, event: Input.Changed) -> None:
         event.stop()

@@ -81,9 +81,14 @@ class TubeChoice(Choice):
 
     def action_choose(self) -> None:
         from tr10tui.app.work_area.tube_list import TubeListScreen
+        from tr10tui.worksheet import display_units as units
 
-        self.app.push_screen(TubeListScreen(tube_options(self.value), self.value),
-                             callback=self._picked)
+        system = self.app.unit_system
+        unit = units.unit_label("in", system)
+        by_name = {t.name: t for t in all_tubes()}
+        shown = [(f"{label:<8} {units.input_text(by_name[v].diameter_in, 'in', system)} {unit}"
+                  if v in by_name else label, v) for label, v in tube_options(self.value)]
+        self.app.push_screen(TubeListScreen(shown, self.value), callback=self._picked)
 
     def _picked(self, answer) -> None:
         if answer is not None:  # (value,): a tube, or (None,) for the typed diameter

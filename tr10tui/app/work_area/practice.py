@@ -194,18 +194,26 @@ class PracticeRow(Horizontal):
     """One answer in practice mode: the label, the student's value, Check, Show, and the mark."""
 
     # Here, not in work_area.tcss: parsed when practice mode first shows a row, not at start.
+    # A row narrower than MARK_BESIDE_FROM puts the mark under the answer, across the row
+    # (beside it the mark had a column or two, and its words were cut).
     DEFAULT_CSS = """
-    PracticeRow { height: auto; }
+    PracticeRow { height: auto; layout: grid; grid-size: 6 1; grid-rows: auto;
+                  grid-columns: 10 14 8 10 10 1fr; }
+    PracticeRow.-stacked { grid-size: 5 2; grid-columns: 10 14 8 10 10; }
+    PracticeRow.-stacked .answer-mark { column-span: 5; padding-left: 0; }
     PracticeRow .answer-label { width: 10; }
     PracticeRow Input.answer { width: 14; }
     PracticeRow .answer-unit { width: 8; padding-left: 1; }
-    PracticeRow Button { width: auto; min-width: 7; margin-right: 1; }
-    PracticeRow .answer-mark { width: 1fr; padding-left: 1; }
+    PracticeRow Button { width: 9; min-width: 7; margin-right: 1; }
+    PracticeRow .answer-mark { width: 1fr; height: auto; padding-left: 1; }
     PracticeRow .answer-mark.-right { color: $text-success; text-style: bold; }
     PracticeRow .answer-mark.-wrong { color: $text-error; text-style: bold; }
     PracticeRow .answer-mark.-revealed { color: $text-warning; }
     PracticeRow .answer-mark.-report { color: $text-accent; }
     """
+
+    #: The narrowest row with the mark beside the answer: its parts, and 24 columns of words.
+    MARK_BESIDE_FROM = 10 + 14 + 8 + 10 + 10 + 24
 
     @record
     class Typed(Message):
@@ -265,6 +273,9 @@ class PracticeRow(Horizontal):
         self._mark = CachedStatic(words, hide_empty=False,
                                   classes=f"answer-mark {_CLASSES[kind]}" if kind else "answer-mark")
         yield self._mark
+
+    def on_resize(self) -> None:
+        self.set_class(self.size.width < self.MARK_BESIDE_FROM, "-stacked")
 
     @property
     def entry(self) -> Input:

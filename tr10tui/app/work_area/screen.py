@@ -333,6 +333,8 @@ class WorkAreaScreen(Screen):
         self._diameter.control.show_text(units.input_text(ws.diameter_in, "in", self.system))
         self._fill_tube_placeholder()
         self.edited()
+        if value is None:  # a typed diameter: the focus goes where it is typed
+            self.call_after_refresh(self._diameter.control.focus)
 
     def _fill_tube_placeholder(self) -> None:
         tube = catalogue_tube(self.session.worksheet.body_tube)
