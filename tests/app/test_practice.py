@@ -246,3 +246,18 @@ async def test_a_mark_is_shown_whole_beside_the_answer_or_under_it(size):
         entry = row.query_one(AnswerInput)
         assert mark.region.y > entry.region.y if row.has_class("-stacked") else \
             mark.region.y == entry.region.y
+
+
+async def test_practice_mode_at_80x24_scrolls_to_the_answer_it_focuses():
+    """At 80x24 the answers are below the form: the one F5 focuses is scrolled into view."""
+    from tests.helpers.app import settle
+
+    app = make_app()
+    async with running(app, (80, 24)) as pilot:
+        await pilot.press("f5")
+        await settle(pilot)
+        entry = app.focused
+        assert isinstance(entry, AnswerInput)
+        x, y = entry.region.offset
+        assert app.screen.region.contains(x, y)
+        assert app.get_widget_at(x, y)[0] is entry  # on screen, and not under the footer

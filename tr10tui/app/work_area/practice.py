@@ -178,6 +178,9 @@ class AnswerInput(Input):
                 and isinstance(row, PracticeRow) and not practice.done(row.number, row.q):
             practice.focus_pending = False
             self.focus()
+            # Scrolled into view once laid out (it is not yet, as it mounts): at 80x24 the
+            # answers are below the form, and the focus went to a field out of sight.
+            self.call_after_refresh(self.scroll_visible, animate=False)
 
     def action_reveal(self) -> None:
         row = self.parent
