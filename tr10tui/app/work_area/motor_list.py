@@ -268,7 +268,8 @@ def starting_delay(row: MotorRow, current: str | None, booster: bool, typed: int
     """The delay choice to start from: the delay ``typed`` in the search, else the current
     motor's (designation ``current``), when ``row`` offers it; a booster's 0 for a lower
     stage (``booster``); the only delay of a motor made with one; else none chosen (today's
-    motors) or the first delay still made."""
+    motors) or the first delay still made, past a booster's 0 for the top stage (its delay
+    ejects the parachute: C6 picked for it was C6-0, which ejects at burnout)."""
     offered = [choice for _, choice in delay_choices(row)]
     wanted = typed
     if wanted is None and current:
@@ -286,4 +287,5 @@ def starting_delay(row: MotorRow, current: str | None, booster: bool, typed: int
     if OPEN in offered:
         return OPEN
     made = [d for d in offered if isinstance(d, int) and d not in row.gone_delays]
-    return (made or offered or [OPEN])[0]
+    ejecting = [d for d in made if d != 0] if not booster else made
+    return (ejecting or made or offered or [OPEN])[0]
