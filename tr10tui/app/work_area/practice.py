@@ -201,10 +201,10 @@ class PracticeRow(Horizontal):
     # (beside it the mark had a column or two, and its words were cut).
     DEFAULT_CSS = """
     PracticeRow { height: auto; layout: grid; grid-size: 6 1; grid-rows: auto;
-                  grid-columns: 10 14 8 10 10 1fr; }
-    PracticeRow.-stacked { grid-size: 5 2; grid-columns: 10 14 8 10 10; }
+                  grid-columns: 11 14 8 10 10 1fr; }
+    PracticeRow.-stacked { grid-size: 5 2; grid-columns: 11 14 8 10 10; }
     PracticeRow.-stacked .answer-mark { column-span: 5; padding-left: 0; }
-    PracticeRow .answer-label { width: 10; }
+    PracticeRow .answer-label { width: 11; }  /* "W_actual =" and a space */
     PracticeRow Input.answer { width: 14; }
     PracticeRow .answer-unit { width: 8; padding-left: 1; }
     PracticeRow Button { width: 9; min-width: 7; margin-right: 1; }
@@ -216,7 +216,7 @@ class PracticeRow(Horizontal):
     """
 
     #: The narrowest row with the mark beside the answer: its parts, and 24 columns of words.
-    MARK_BESIDE_FROM = 10 + 14 + 8 + 10 + 10 + 24
+    MARK_BESIDE_FROM = 11 + 14 + 8 + 10 + 10 + 24
 
     @record
     class Typed(Message):
