@@ -2,7 +2,7 @@
 stays; and :class:`StyledWhenMounted`, for widgets that get classes before they are mounted."""
 
 from textual.content import Content
-from textual.widgets import Button, Static
+from textual.widgets import Static
 
 
 class StyledWhenMounted:
@@ -63,11 +63,3 @@ class CachedStatic(StyledWhenMounted, Static):
 def _key(content: Content | str) -> str:
     """What tells two contents apart: the text, and for a Content its styles too."""
     return content.plain + repr(content.spans) if isinstance(content, Content) else content
-
-
-class PlainButton(StyledWhenMounted, Button):
-    """A Button styled once as it mounts: it is made with the style class its ``flat``
-    watcher gives it on mounting ("-style-default"), so that watcher changes nothing."""
-
-    def __init__(self, *args, classes: str = "", **kwargs):
-        super().__init__(*args, classes=f"{classes} -style-default".strip(), **kwargs)
