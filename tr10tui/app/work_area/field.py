@@ -159,19 +159,28 @@ class Field(StyledWhenMounted, Widget):
         return (margin.left, control, margin.right,
                 max(0, width - margin.left - control - margin.right))
 
-    def _wrapped(self, width: int) -> tuple[list[Content], list[Content], bool]:
-        """The label's lines, the hint's lines, and whether the hint goes under the control."""
-        label_w, _, _, info_w = self._columns(width)
+    def _wrapped(self, width: int) -> tuple[tuple[int, int, int, int], list[Content],
+                                            list[Content], bool]:
+        """The columns (:meth:`_columns`), the label's lines, the hint's lines, and whether
+        the hint goes under the control."""
+        columns = self._columns(width)
+        label_w, info_w = columns[0], columns[3]
         label = Content(self.label).wrap(max(1, label_w - 1)) if label_w > 1 else []
         info = self.info
         below = bool(info) and info_w < self.MIN_INFO_WIDTH
         if below:
             info_w = max(1, width - label_w)
-        return label, (Content(info).wrap(info_w) if info else []), below
+        return columns, label, (Content(info).wrap(info_w) if info else []), below
+
+    @staticmethod
+    def _rows(label: list, info: list, below: bool) -> int:
+        """The lines the field takes: the label's beside the hint's, or the hint's under."""
+        top = max(1, len(label))
+        return top + len(info) if below else max(top, len(info))
 
     def _lines_needed(self, width: int) -> int:
-        label, info, below = self._wrapped(width)
-        return max(1, len(label)) + len(info) if below else max(1, len(label), len(info))
+        _, label, info, below = self._wrapped(width)
+        return self._rows(label, info, below)
 
     def get_content_height(self, container: Size, viewport: Size, width: int) -> int:
         self._height = self._lines_needed(width) if width else 0
@@ -193,12 +202,11 @@ class Field(StyledWhenMounted, Widget):
         width = self.content_region.width
         if not width:
             return Content("")
-        label_w, control_w, unit_w, _ = self._columns(width)
-        label, info, below = self._wrapped(width)
+        (label_w, control_w, unit_w, _), label, info, below = self._wrapped(width)
         style = self._styles()
         top = max(1, len(label))
         lines = []
-        for row in range(top + len(info) if below else max(top, len(info))):
+        for row in range(self._rows(label, info, below)):
             left = label[row] if row < len(label) else Content("")
             line = [left.pad_right(label_w - left.cell_length).stylize(style["label"])]
             if below and row >= top:
