@@ -62,11 +62,15 @@ def tube_options(current: str | None = None) -> list[tuple[str, str]]:
     return options
 
 
+#: What the tube field shows, and the tube list offers, for no tube: the diameter is typed.
+TYPED_DIAMETER = "(typed diameter)"
+
+
 class TubeChoice(Choice):
     """The body tube: one of the catalogue's, or none ("I type the diameter"); Enter, space,
     ↓ or a click opens the list of tubes (:class:`~.tube_list.TubeListScreen`)."""
 
-    PROMPT = "(typed diameter)"
+    PROMPT = TYPED_DIAMETER
 
     def __init__(self, value: str | None, **kwargs):
         super().__init__(value, **kwargs)

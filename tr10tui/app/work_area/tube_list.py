@@ -8,8 +8,7 @@ from textual.screen import ModalScreen
 from textual.widgets import Label, OptionList
 from textual.widgets.option_list import Option
 
-#: The list's entry for no tube: the diameter is typed.
-TYPED = "(typed diameter)"
+from tr10tui.app.work_area.pickers import TYPED_DIAMETER as TYPED  # as the field says it
 
 
 class TubeListScreen(ModalScreen[tuple[str | None] | None]):
