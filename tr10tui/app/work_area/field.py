@@ -14,6 +14,7 @@ from textual.widget import Widget
 from textual.widgets import Input
 
 from tr10tui.app.work_area.cached import StyledWhenMounted
+from tr10tui.app.work_area.lazy_parts import LazyParts
 from tr10tui.textsafe import visible
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet.limits import MAX_TITLE_CHARS
@@ -25,7 +26,7 @@ class TypingTarget(Protocol):
     def field_typed(self, entry: "FieldInput", text: str) -> None: ...
 
 
-class FieldInput(StyledWhenMounted, Input):
+class FieldInput(LazyParts, StyledWhenMounted, Input):
     """An entry field bound to a worksheet path, typed in ``unit`` (a report unit)."""
 
     # Input grows its virtual size with every character, and Textual's Reactive for
