@@ -137,6 +137,10 @@ class WorkAreaScreen(Screen):
         self._groups = {name: InputGroup(step, heading, *parts[name], id=f"{name}-inputs")
                         for name, step, heading in text.INPUT_GROUPS}
         self._views = {n: StepView(n) for n in STEP_NUMBERS}
+        # The fields' hints, marks and problems, set before they are mounted: a class a
+        # mounted field gains or loses styles it again (tr10tui.app.work_area.cached).
+        self._fill_tube_placeholder()
+        self._show_problems()
         # The layout of the width the app starts at, before anything is styled (a class
         # set later styles every widget again).
         self.set_reactive(WorkAreaScreen.layout_mode, layout_for(self.app.size.width))
@@ -155,7 +159,6 @@ class WorkAreaScreen(Screen):
 
     def on_mount(self) -> None:
         self.watch(self.app, "unit_system", self._units_changed, init=False)
-        self._fill_tube_placeholder()
         self.show_solution()
         self.call_after_refresh(self._after_first_frame)
 
