@@ -249,3 +249,41 @@ asyncio.run(main())
     out = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True,
                          check=True, timeout=60)
     assert json.loads(out.stdout.strip().splitlines()[-1]) == []
+
+
+@pytest.mark.parametrize("size", SIZES)
+async def test_the_motor_table_fits_its_dialog_and_no_cell_is_cut(size):
+    """Both motor lists, at each size: every column in view (no scrolling sideways), and every
+    heading and cell no wider than its column.  Short of room, the table says less in a
+    column (a delay range, a maker's short name) or moves the status under the table; with
+    room (200 columns), today's motors show each delay."""
+    from textual.widgets import DataTable
+
+    app = make_app()
+    async with running(app, size) as pilot:
+        app.query_one("#stage-1-motor").focus()
+        await pilot.press("enter")
+        picker = app.screen
+        table = picker.query_one("#motor-table", DataTable)
+        for data_set in ("report", "current"):
+            if picker.data_set != data_set:
+                await pilot.press("ctrl+t")
+            await settle(pilot)
+            columns = list(table.columns.values())
+            room = table.scrollable_content_region.width
+            assert table.virtual_size.width <= room, (size, data_set)
+            assert table.max_scroll_x == 0
+            rows = [[str(cell) for cell in table.get_row_at(r)] for r in range(table.row_count)]
+            for k, column in enumerate(columns):
+                widest = max(len(text) for text in [column.label.plain, *(r[k] for r in rows)])
+                assert widest <= column.width, (size, data_set, column.label.plain, widest)
+            headings = [c.label.plain for c in columns]
+            delays = [r[headings.index("delays s")] for r in rows]
+            if size[0] >= 200 or data_set == "report":
+                assert delays == [row.delays_text for row in picker.shown]
+            if "" not in headings:  # no status column: a motor no longer made says so below
+                gone = next(k for k, row in enumerate(picker.shown) if row.status)
+                table.move_cursor(row=gone, animate=False)
+                await settle(pilot)
+                details = str(picker.query_one("#motor-details").render())
+                assert f"({picker.shown[gone].status})" in details, details

@@ -21,7 +21,7 @@ from textual.containers import Horizontal, Vertical
 from textual.widgets import Button, DataTable, Input, Label, Select, Static
 
 from tr10tui.app.dialogs import Dialog
-from tr10tui.app.work_area import motor_list
+from tr10tui.app.work_area import motor_list, motor_table
 from tr10tui.app.work_area.motor_list import MotorRow
 from tr10tui.records import record
 from tr10tui.worksheet import display_units as units
@@ -68,7 +68,7 @@ class MotorPickerScreen(Dialog[Pick | None]):
                 Binding("ctrl+t", "switch_data_set", "Other motor list")]
     # CSS, not DEFAULT_CSS: the app's dialogs.tcss (.dialog's width) would win over a default.
     CSS = """
-    MotorPickerScreen .dialog.-picker { width: 116; max-width: 98%; height: 95%; padding: 0 1; }
+    MotorPickerScreen .dialog.-picker { width: 130; max-width: 98%; height: 95%; padding: 0 1; }
     MotorPickerScreen #motor-search { margin: 1 0; }
     MotorPickerScreen #motor-table { height: 1fr; }
     MotorPickerScreen .picker-row { height: auto; margin: 0; }
@@ -90,6 +90,9 @@ class MotorPickerScreen(Dialog[Pick | None]):
         self._lists: dict[str, list[MotorRow]] = {}
         #: The rows in the table, in its order.
         self.shown: list[MotorRow] = []
+        #: The table's columns (motor_table.layout), and the list they were made for.
+        self._layout: motor_table.Layout | None = None
+        self._layout_of: str | None = None
 
     def rows(self, data_set: str) -> list[MotorRow]:
         """Every row of ``data_set``'s list (the library's index read at the first call)."""
@@ -118,12 +121,6 @@ class MotorPickerScreen(Dialog[Pick | None]):
                 yield Button("Cancel", id="motor-cancel")
 
     def on_mount(self) -> None:
-        table = self.query_one("#motor-table", DataTable)
-        thrust = units.unit_label("oz", self.system)
-        for label, width in (("motor", 11), ("maker", 12), ("class", 5), (f"thrust {thrust}", 9),
-                             ("burn s", 6), ("impulse N·s", 11), ("dia mm", 6),
-                             ("delays s", 13), ("", 15)):
-            table.add_column(label, width=width)
         self._fill(select_current=True)
         self.query_one("#motor-search", Input).focus()
 
@@ -132,15 +129,17 @@ class MotorPickerScreen(Dialog[Pick | None]):
     def _fill(self, select_current: bool = False) -> None:
         table = self.query_one("#motor-table", DataTable)
         text = self.query_one("#motor-search", Input).value
-        self.shown = motor_list.matching(self.rows(self.data_set), text)
+        whole = self.rows(self.data_set)
+        if self._layout_of != self.data_set:  # the columns of this list (motor_table.py)
+            self._layout_of = self.data_set
+            self._layout = motor_table.layout(whole, self.system, _table_width(self.app.size.width))
+            table.clear(columns=True)
+            for column in self._layout.columns:
+                table.add_column(column.heading, width=column.width, key=column.key)
+        self.shown = motor_list.matching(whole, text)
         table.clear()
         for k, row in enumerate(self.shown):
-            thrust = units.to_display(row.thrust_oz, "oz", self.system)
-            table.add_row(row.designation, row.maker, row.class_, f"{thrust:.1f}",
-                          f"{row.burn_s:.2f}", f"{row.impulse_ns:.2f}",
-                          "?" if row.diameter_mm is None else f"{row.diameter_mm:g}",
-                          row.delays_text, row.status or ("your file" if row.kind == "file" else ""),
-                          key=str(k))
+            table.add_row(*self._layout.cells(row), key=str(k))
         here = self._current_row() if select_current else None
         typed = motor_list.parse_search(text).delay
         if typed is not None:  # "C6-5": the first motor made with that delay, Estes's first
@@ -181,7 +180,8 @@ class MotorPickerScreen(Dialog[Pick | None]):
             details.update("No motor of this list matches the search." if self.shown == [] else "")
             delay.set_options([])
             return
-        details.update(f"{row.maker} {row.designation}: {row.note}")
+        said = motor_table.status(row) if self._layout.status_below else ""
+        details.update(f"{row.maker} {row.designation}{f' ({said})' if said else ''}: {row.note}")
         choices = motor_list.delay_choices(row)
         delay.set_options(choices)
         typed = motor_list.parse_search(self.query_one("#motor-search", Input).value).delay
@@ -242,3 +242,13 @@ class MotorPickerScreen(Dialog[Pick | None]):
     @on(Button.Pressed, "#motor-cancel")
     def action_cancel(self) -> None:
         self.dismiss(None)
+
+
+#: The picker dialog's width, as its CSS gives it: 130 columns, at most 98 % of the screen's.
+DIALOG_WIDTH, DIALOG_SHARE = 130, 0.98
+
+
+def _table_width(screen_width: int) -> int:
+    """The columns the motor table has for its cells in a screen ``screen_width`` wide: the
+    dialog's width less its border (2), its padding (2) and the table's scroll bar (2)."""
+    return min(DIALOG_WIDTH, int(screen_width * DIALOG_SHARE)) - 6
