@@ -15,10 +15,10 @@ import shutil
 import numpy as np
 import pytest
 from textual.app import App
-from textual.widgets import DataTable, Input, OptionList, Select, Static
+from textual.widgets import Button, DataTable, Input, OptionList, Select, Static
 
 from tests.helpers import ork
-from tests.helpers.app import click, running, settle, summary, text, type_into, until
+from tests.helpers.app import click, field_of, running, settle, summary, text, type_into, until
 from tests.helpers.flight_traces import Trajectory, write_log
 from tests.helpers.study import write_worksheet
 from tr10tui.app import make_app
@@ -321,3 +321,49 @@ async def test_the_summary_shows_openrockets_apogee_beside_the_models(tmp_path):
         assert f"OpenRocket {stored:.0f} ft" in shown
         model = pilot.app.solution.results["apogee_ft"]
         assert f"(TR-10 {100 * (model - stored) / stored:+.0f}%)" in shown
+
+
+def _eng_figures(path) -> dict:
+    """A RASP .eng file read here, on its own: the header's delays and masses, and the
+    curve's impulse (trapezoids from the implied 0,0) over its burn time (the last point)."""
+    lines = [ln.split(";")[0].strip() for ln in path.read_text().splitlines()]
+    lines = [ln for ln in lines if ln]
+    head = lines[0].split()
+    points = [(0.0, 0.0)] + [tuple(map(float, ln.split())) for ln in lines[1:]]
+    impulse = sum((t1 - t0) * (f0 + f1) / 2
+                  for (t0, f0), (t1, f1) in zip(points, points[1:], strict=False))
+    burn = points[-1][0]
+    oz_per_kg = 1000 / 28.349523125
+    return {"delays": [int(d) for d in head[3].split("-")], "burn_s": burn,
+            "thrust_ozf": impulse / burn / 0.27801385,  # 1 ozf = 0.27801385 N
+            "propellant_oz": float(head[4]) * oz_per_kg, "weight_oz": float(head[5]) * oz_per_kg}
+
+
+async def test_blank_motor_figures_show_the_data_sets_own():
+    """A blank thrust, burn time or weight stands for the motor's figure in the worksheet's
+    data set: on today's motors, the library file's, as the solve flies them, not TR-10's."""
+    from tests.helpers.paths import ROOT
+
+    eng = _eng_figures(ROOT / "tr10tui" / "catalog" / "thrustcurve" / "Estes_A8.eng")
+    app = make_app()  # the sample problem: the report's figures (28 ozf for the A8)
+    async with running(app, SIZE) as pilot:
+        assert app.query_one("#stage-1-thrust", Input).placeholder == "28"
+        app.query_one("#stage-1-motor").focus()
+        await pilot.press("enter")
+        await pilot.press("ctrl+t")  # today's motors: the library's Estes A8, delay 3
+        await settle(pilot)
+        app.screen.query_one("#motor-choose", Button).press()
+        await settle(pilot)
+        assert app.worksheet.motor_data == "current" and app.worksheet.stages[0].motor == "A8-3"
+        flown = app.solution.inputs.stages[0].motor
+        for input_id, key, attr in (("stage-1-thrust", "thrust_ozf", "thrust_oz"),
+                                    ("stage-1-burn", "burn_s", "burn_s"),
+                                    ("stage-1-motor-weight", "weight_oz", "weight_oz"),
+                                    ("stage-1-propellant", "propellant_oz", "propellant_oz")):
+            entry = app.query_one("#" + input_id, Input)
+            assert entry.value == ""
+            shown = float(entry.placeholder)
+            assert shown == pytest.approx(eng[key], rel=1e-3), input_id
+            assert shown == pytest.approx(getattr(flown, attr), rel=1e-3), input_id
+        hint = field_of(app, "stage-1-motor").info
+        assert hint == "delays " + ", ".join(map(str, eng["delays"])) + " s"

@@ -30,7 +30,7 @@ from tr10tui.worksheet.plausible import add_plausibility_problems
 from tr10tui.worksheet.solution import CheckedInputs, CheckedStage, InputGroup, Problem
 from tr10tui.worksheet.stage_motor import resolve_motor, stage_words
 
-__all__ = ["Checker", "InputGroup", "check"]
+__all__ = ["Checker", "InputGroup", "check", "data_set_of"]
 
 _G = InputGroup
 
@@ -120,14 +120,19 @@ def check(ws: Worksheet, base_dir=None) -> tuple[CheckedInputs, list[Problem]]:
                          stages, data_set, rod), ck.problems
 
 
+def data_set_of(ws: Worksheet) -> str:
+    """The motor data set ``ws`` flies: its ``motor_data`` ("current" or "report", any case),
+    or "current" when it gives none, or one that is not a data set."""
+    given = ws.motor_data
+    key = DEFAULT_MOTOR_DATA if given is None else str(given).strip().lower()
+    return key if key in MOTOR_DATA_SETS else DEFAULT_MOTOR_DATA
+
+
 def _check_data_set(ck: Checker, ws: Worksheet) -> str:
     """The worksheet's motor data set: "current" (the default) or "report"."""
     given = ws.motor_data
-    if given is None:
-        return DEFAULT_MOTOR_DATA
-    key = str(given).strip().lower()
-    if key in MOTOR_DATA_SETS:
-        return key
+    if given is None or str(given).strip().lower() in MOTOR_DATA_SETS:
+        return data_set_of(ws)
     ck.add("motor_data", f"motor_data must be \"current\" (today's motors, the bundled "
            f"motor library) or \"report\" (TR-10's figures), not {given!r}", _G.MOTOR)
     return DEFAULT_MOTOR_DATA

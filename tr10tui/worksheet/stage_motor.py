@@ -34,7 +34,7 @@ from tr10tui.worksheet.limits import MAX_DELAY_S
 from tr10tui.worksheet.model import Stage
 from tr10tui.worksheet.solution import InputGroup, MotorData
 
-__all__ = ["delay_words", "resolve_motor", "stage_curve", "stage_words"]
+__all__ = ["data_set_motor", "delay_words", "resolve_motor", "stage_curve", "stage_words"]
 
 _G = InputGroup
 
@@ -86,6 +86,18 @@ def resolve_motor(ck, stage: Stage, k: int, n: int, base_dir,
                f"the loaded motor weight {fmt.given(base.weight_oz)} oz", _G.WEIGHTS)
         return None
     return base
+
+
+
+def data_set_motor(stage: Stage, k: int, n: int, data_set: str = "current") -> MotorData | None:
+    """The motor stage ``k`` of ``n``'s designation names in ``data_set``, with that data
+    set's figures (none typed over them: what a blank override field stands for), or None
+    (a motor file, no motor, or one the data set lacks)."""
+    if stage.motor_file or stage.motor is None or not str(stage.motor).strip():
+        return None
+    from tr10tui.worksheet.checks import Checker  # (checks reads stage motors with this module)
+
+    return _designated(Checker(), stage, f"stage[{k}]", stage_words(k, n), k, n, data_set)
 
 
 #: The motors read from designations, with the problems reading them recorded: a

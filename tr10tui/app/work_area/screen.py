@@ -53,6 +53,7 @@ from tr10tui.app.work_area.summary import Summary
 from tr10tui.app.work_area.title_bar import TitleBar
 from tr10tui.worksheet import display_units as units
 from tr10tui.worksheet import fields
+from tr10tui.worksheet.checks import data_set_of
 from tr10tui.worksheet.limits import DEFAULT_ROD_LENGTH_FT
 from tr10tui.worksheet.model import Stage
 from tr10tui.worksheet.solve import MAX_STAGES
@@ -155,7 +156,12 @@ class WorkAreaScreen(Screen):
 
     def _stage_editors(self) -> list[StageEditor]:
         stages = self.session.worksheet.stages
-        return [StageEditor(k, len(stages), st, self.system) for k, st in enumerate(stages, start=1)]
+        return [StageEditor(k, len(stages), st, self.system, self._data_set)
+                for k, st in enumerate(stages, start=1)]
+
+    def _data_set(self) -> str:
+        """The worksheet's motor data set ("current" or "report"), as the stages read it."""
+        return data_set_of(self.session.worksheet)
 
     def on_mount(self) -> None:
         self.watch(self.app, "unit_system", self._units_changed, init=False)
